@@ -11,21 +11,27 @@
 
 namespace pg::cf {
 
-std::vector<DroneHandles> BindDrones(const mjModel* m, int n, const std::string& who) {
+std::vector<DroneHandles> BindDrones(const mjModel* m, int n, const std::string& who,
+                                     const Rotors* rotors) {
   std::vector<DroneHandles> out;
   for (int i = 0; n <= 0 || i < n; ++i) {
     if (n <= 0 && mj_name2id(m, mjOBJ_BODY, DroneName(i).c_str()) < 0) break;
     DroneHandles h;
+    h.index = i;
     h.body = RequireId(m, mjOBJ_BODY, DroneName(i), who);
     const int jnt = RequireId(m, mjOBJ_JOINT, DroneName(i) + "_root", who);
     h.qvel = m->jnt_dofadr[jnt];
     for (int k = 0; k < 4; ++k) {
-      h.act[k] = RequireId(m, mjOBJ_ACTUATOR, MotorName(i, k + 1), who);
+      h.act[k] = rotors ? -1 : RequireId(m, mjOBJ_ACTUATOR, MotorName(i, k + 1), who);
       h.site[k] = RequireId(m, mjOBJ_SITE, MotorName(i, k + 1), who);
     }
     out.push_back(h);
   }
   if (out.empty()) throw Error(who + ": no drone body 'cf0' in model");
+  if (rotors && static_cast<int>(out.size()) > rotors->drones()) {
+    throw Error(who + ": " + std::to_string(out.size()) + " drones but the rotor model has " +
+                std::to_string(rotors->drones()));
+  }
   return out;
 }
 
@@ -40,7 +46,7 @@ double MotorThrustN(const mjModel* m, const mjData* d, int a) {
 void RotorDrag::Apply(const mjModel* m, mjData* d, mjtNum* qfrc) {
   for (const DroneHandles& h : drones_) {
     double omega = 0.0;
-    for (int k = 0; k < 4; ++k) omega += PwmToOmega(ThrustToPwm(MotorThrustN(m, d, h.act[k])));
+    for (int k = 0; k < 4; ++k) omega += PwmToOmega(ThrustToPwm(Thrust(m, d, h, k)));
     const mjtNum* R = d->xmat + 9 * h.body;
     const mjtNum* v = d->qvel + h.qvel;  // world linear velocity of the body origin
     mjtNum vb[3], fb[3], fw[3], zero[3] = {0, 0, 0};
@@ -52,7 +58,7 @@ void RotorDrag::Apply(const mjModel* m, mjData* d, mjtNum* qfrc) {
 }
 
 GroundEffect::GroundEffect(int n, double floor_z, double coeff)
-    : n_(n), floor_z_(floor_z), coeff_(coeff),
+    : RotorForceModel(n), floor_z_(floor_z), coeff_(coeff),
       min_height_(kPropRadius / 4.0 * std::sqrt(coeff)) {}
 
 double GroundEffect::Gain(double h) const {
@@ -67,7 +73,7 @@ void GroundEffect::Apply(const mjModel* m, mjData* d, mjtNum* qfrc) {
     if (R[8] <= 0.0) continue;  // upside down: no cushion
     for (int k = 0; k < 4; ++k) {
       const mjtNum* p = d->site_xpos + 3 * h.site[k];
-      const double df = MotorThrustN(m, d, h.act[k]) * Gain(p[2] - floor_z_);
+      const double df = Thrust(m, d, h, k) * Gain(p[2] - floor_z_);
       mjtNum f[3] = {R[2] * df, R[5] * df, R[8] * df}, zero[3] = {0, 0, 0};
       mj_applyFT(m, d, f, zero, p, h.body, qfrc);
     }
@@ -87,7 +93,7 @@ double Downwash::Force(double dz, double dxy, double upper_thrust) const {
 void Downwash::Apply(const mjModel* m, mjData* d, mjtNum* qfrc) {
   for (const DroneHandles& up : drones_) {
     double thrust = 0.0;
-    for (int k = 0; k < 4; ++k) thrust += MotorThrustN(m, d, up.act[k]);
+    for (int k = 0; k < 4; ++k) thrust += Thrust(m, d, up, k);
     const mjtNum* pu = d->xpos + 3 * up.body;
     for (const DroneHandles& lo : drones_) {
       if (lo.body == up.body) continue;

@@ -1,7 +1,7 @@
 // Optional aerodynamic effects for Crazyflie swarms as pg::ForceModel
 // classes, each attached separately. They read the motor thrust from the
-// actuator state (filter actuators) or ctrl, and add forces through
-// mj_applyFT. Forms and coefficients are those collected by
+// actuator state (filter actuators) or ctrl, or from a cf::Rotors model
+// (ReadThrustFrom), and add forces through mj_applyFT. Forms and coefficients are those collected by
 // gym-pybullet-drones (Panerati et al. 2021, cf2x.urdf); see CRAZYFLIE.md.
 #ifndef CONTROLLERS_CRAZYFLIE_AERO_H_
 #define CONTROLLERS_CRAZYFLIE_AERO_H_
@@ -9,56 +9,72 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "controllers/crazyflie/rotors.h"
 #include "src/sim/controller.h"
 
 namespace pg::cf {
 
 // Per-drone handles shared by the models.
 struct DroneHandles {
-  int body = -1, qvel = -1;
-  std::array<int, 4> act{}, site{};
+  int index = 0, body = -1, qvel = -1;
+  std::array<int, 4> act{}, site{};  // act: -1 with a rotor model
 };
 // Binds drones cf0..cf<n-1>; n <= 0 binds every cf<i> found from 0 up.
-std::vector<DroneHandles> BindDrones(const mjModel* m, int n, const std::string& who);
+// With `rotors` the motor actuators are not looked up.
+std::vector<DroneHandles> BindDrones(const mjModel* m, int n, const std::string& who,
+                                     const Rotors* rotors = nullptr);
 // Current thrust of a motor actuator [N].
 double MotorThrustN(const mjModel* m, const mjData* d, int actuator);
+
+// What the three models share: the drones, and where the thrust is read.
+class RotorForceModel : public ForceModel {
+ public:
+  explicit RotorForceModel(int n) : n_(n) {}
+  void Bind(const mjModel* m) override { drones_ = BindDrones(m, n_, name(), rotors_.get()); }
+  // read the thrust from a rotor model instead of the motor actuators
+  void ReadThrustFrom(std::shared_ptr<const Rotors> rotors) { rotors_ = std::move(rotors); }
+
+ protected:
+  // thrust of motor k (0..3) of a bound drone [N]
+  double Thrust(const mjModel* m, const mjData* d, const DroneHandles& h, int k) const {
+    return rotors_ ? rotors_->Thrust(h.index, k) : MotorThrustN(m, d, h.act[k]);
+  }
+  int n_;
+  std::shared_ptr<const Rotors> rotors_;
+  std::vector<DroneHandles> drones_;
+};
 
 // Rotor drag, Foerster 2015 eq. 4.2: F_body = -K (sum of rotor speeds) v_body,
 // K = diag(9.1785e-7, 9.1785e-7, 10.311e-7) kg/rad; rotor speeds from the
 // thrust through Foerster's PWM maps.
-class RotorDrag : public ForceModel {
+class RotorDrag : public RotorForceModel {
  public:
   explicit RotorDrag(int n = 0, std::array<double, 3> k = {9.1785e-7, 9.1785e-7, 10.311e-7})
-      : n_(n), k_(k) {}
+      : RotorForceModel(n), k_(k) {}
   std::string name() const override { return "crazyflie_rotor_drag"; }
-  void Bind(const mjModel* m) override { drones_ = BindDrones(m, n_, name()); }
   void Apply(const mjModel* m, mjData* d, mjtNum* qfrc) override;
 
  private:
-  int n_;
   std::array<double, 3> k_;
-  std::vector<DroneHandles> drones_;
 };
 
 // Ground effect per rotor (Shi et al. 2019, "Neural Lander", form used by
 // gym-pybullet-drones): dF = F * c (r / (4 h))^2 along the body z axis, h the
 // rotor height above the floor plane z = floor_z, c = 11.36859,
 // r = 0.0231348 m; h is clipped at min_height (default: where dF = F).
-class GroundEffect : public ForceModel {
+class GroundEffect : public RotorForceModel {
  public:
   explicit GroundEffect(int n = 0, double floor_z = 0.0, double coeff = 11.36859);
   std::string name() const override { return "crazyflie_ground_effect"; }
-  void Bind(const mjModel* m) override { drones_ = BindDrones(m, n_, name()); }
   void Apply(const mjModel* m, mjData* d, mjtNum* qfrc) override;
   double Gain(double h) const;  // dF / F at rotor height h [m]
 
  private:
-  int n_;
   double floor_z_, coeff_, min_height_;
-  std::vector<DroneHandles> drones_;
 };
 
 // Downwash on a drone flying below another (gym-pybullet-drones form fitted
@@ -67,20 +83,17 @@ class GroundEffect : public ForceModel {
 // The fit gives forces far above a Crazyflie's weight at small d_z, so this
 // model caps the force at the upper drone's current total thrust and keeps
 // |b| >= 0.01 m (b crosses zero at d_z = 0.69 m).
-class Downwash : public ForceModel {
+class Downwash : public RotorForceModel {
  public:
   explicit Downwash(int n = 0, std::array<double, 3> c = {2267.18, 0.16, -0.11})
-      : n_(n), c_(c) {}
+      : RotorForceModel(n), c_(c) {}
   std::string name() const override { return "crazyflie_downwash"; }
-  void Bind(const mjModel* m) override { drones_ = BindDrones(m, n_, name()); }
   void Apply(const mjModel* m, mjData* d, mjtNum* qfrc) override;
   // downward force [N] for a vertical gap dz > 0 and horizontal distance dxy
   double Force(double dz, double dxy, double upper_thrust) const;
 
  private:
-  int n_;
   std::array<double, 3> c_;
-  std::vector<DroneHandles> drones_;
 };
 
 }  // namespace pg::cf

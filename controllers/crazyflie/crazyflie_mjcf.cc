@@ -32,19 +32,9 @@ std::string Vec(std::initializer_list<double> v) {
 // visual geoms: no collisions, no mass
 constexpr const char* kVis = R"( contype="0" conaffinity="0" group="1" mass="0")";
 
-void WriteDrone(std::ostringstream& x, int i, const DroneSpec& d, double mass) {
-  const std::string n = DroneName(i);
-  const double h = d.yaw_deg * std::numbers::pi / 360.0;
-  x << "    <body name=\"" << n << "\" pos=\"" << Vec({d.pos[0], d.pos[1], d.pos[2]})
-    << "\" quat=\"" << Vec({std::cos(h), 0, 0, std::sin(h)}) << "\">\n";
-  x << "      <freejoint name=\"" << n << "_root\"/>\n";
-  x << "      <inertial pos=\"0 0 0\" mass=\"" << Num(mass) << "\" fullinertia=\""
-    << Vec({kIxx, kIyy, kIzz, kIxy, kIxz, kIyz}) << "\"/>\n";
-  // collision: one box around frame and rotors
-  x << "      <geom name=\"" << n << "_collision\" type=\"box\" size=\"0.05 0.05 0.015\""
-       " rgba=\"1 1 1 0\" group=\"3\" mass=\"0\" contype=\"1\" conaffinity=\"1\""
-       " friction=\"0.8 0.005 0.0001\"/>\n";
-  // board and battery
+// render-only geoms of drone `n`: board, battery, arms, motors, rotor discs
+// and the LED ring (massless, never in contact)
+void WriteVisuals(std::ostringstream& x, const std::string& n, const DroneSpec& d) {
   x << "      <geom name=\"" << n << "_board\" type=\"box\" size=\"0.015 0.015 0.002\""
        " pos=\"0 0 0.002\" rgba=\"0.15 0.15 0.15 1\"" << kVis << "/>\n";
   x << "      <geom name=\"" << n << "_battery\" type=\"box\" size=\"0.013 0.009 0.0035\""
@@ -65,8 +55,6 @@ void WriteDrone(std::ostringstream& x, int i, const DroneSpec& d, double mass) {
     x << "      <geom name=\"" << n << "_prop" << k + 1 << "\" type=\"cylinder\" size=\""
       << Vec({kPropRadius, 0.0005}) << "\" pos=\"" << Vec({mx, my, 0.009}) << "\" rgba=\""
       << prop_rgba << "\"" << kVis << "/>\n";
-    x << "      <site name=\"" << MotorName(i, k + 1) << "\" pos=\"" << Vec({mx, my, 0.009})
-      << "\" size=\"0.002\" group=\"4\"/>\n";
   }
   // LED ring: eight lamps on a 22 mm circle
   const auto& c = d.led_rgba;
@@ -76,8 +64,47 @@ void WriteDrone(std::ostringstream& x, int i, const DroneSpec& d, double mass) {
       << Vec({0.022 * std::cos(a), 0.022 * std::sin(a), 0.006}) << "\" rgba=\""
       << Vec({c[0], c[1], c[2], c[3]}) << "\"" << kVis << "/>\n";
   }
+}
+
+void WriteDrone(std::ostringstream& x, int i, const DroneSpec& d, double mass,
+                bool visuals) {
+  const std::string n = DroneName(i);
+  const double h = d.yaw_deg * std::numbers::pi / 360.0;
+  x << "    <body name=\"" << n << "\" pos=\"" << Vec({d.pos[0], d.pos[1], d.pos[2]})
+    << "\" quat=\"" << Vec({std::cos(h), 0, 0, std::sin(h)}) << "\">\n";
+  x << "      <freejoint name=\"" << n << "_root\"/>\n";
+  x << "      <inertial pos=\"0 0 0\" mass=\"" << Num(mass) << "\" fullinertia=\""
+    << Vec({kIxx, kIyy, kIzz, kIxy, kIxz, kIyz}) << "\"/>\n";
+  // collision: one box around frame and rotors
+  x << "      <geom name=\"" << n << "_collision\" type=\"box\" size=\"0.05 0.05 0.015\""
+       " rgba=\"1 1 1 0\" group=\"3\" mass=\"0\" contype=\"1\" conaffinity=\"1\""
+       " friction=\"0.8 0.005 0.0001\"/>\n";
+  if (visuals) WriteVisuals(x, n, d);
+  const auto mp = MotorPositions();
+  for (int k = 0; k < 4; ++k) {
+    x << "      <site name=\"" << MotorName(i, k + 1) << "\" pos=\""
+      << Vec({mp[k][0], mp[k][1], 0.009}) << "\" size=\"0.002\" group=\"4\"/>\n";
+  }
   x << "      <site name=\"" << n << "_imu\" pos=\"0 0 0\" size=\"0.003\" group=\"4\"/>\n";
   x << "    </body>\n";
+}
+
+// every drone with the floor, then every pair of drones, in the order of
+// the broadphase; friction is the max of the geoms' (floor 1, drone 0.8),
+// solref / solimp the defaults both geoms have, as the dynamic mixing gives
+void WriteContactPairs(std::ostringstream& x, int n, bool floor) {
+  x << "  <contact>\n";
+  for (int i = 0; floor && i < n; ++i) {
+    x << "    <pair geom1=\"floor\" geom2=\"" << DroneName(i)
+      << "_collision\" condim=\"3\" friction=\"1 1 0.005 0.0001 0.0001\"/>\n";
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      x << "    <pair geom1=\"" << DroneName(i) << "_collision\" geom2=\"" << DroneName(j)
+        << "_collision\" condim=\"3\" friction=\"0.8 0.8 0.005 0.0001 0.0001\"/>\n";
+    }
+  }
+  x << "  </contact>\n";
 }
 
 }  // namespace
@@ -121,7 +148,8 @@ std::string CrazyflieMjcf(const SwarmConfig& cfg) {
   x << "<mujoco model=\"" << cfg.model_name << "\">\n";
   x << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n";
   x << "  <option timestep=\"" << Num(cfg.timestep) << "\" integrator=\"" << cfg.integrator
-    << "\" gravity=\"0 0 " << Num(-kGravity) << "\"/>\n";
+    << "\" gravity=\"0 0 " << Num(-kGravity) << "\""
+    << (cfg.explicit_contacts ? " collision=\"predefined\"" : "") << "/>\n";
   // room for every drone resting on the floor (4 box corners each) and for
   // drone-drone contacts: 2.2.2's default of 100 contacts fills at ~25 drones
   const int n = static_cast<int>(drones.size());
@@ -143,15 +171,16 @@ std::string CrazyflieMjcf(const SwarmConfig& cfg) {
   }
   for (const std::string& cam : cfg.cameras) x << "    " << cam << "\n";
   if (!cfg.extra_worldbody_xml.empty()) x << cfg.extra_worldbody_xml << "\n";
-  for (size_t i = 0; i < drones.size(); ++i) WriteDrone(x, static_cast<int>(i), drones[i], cfg.mass);
+  for (size_t i = 0; i < drones.size(); ++i) WriteDrone(x, static_cast<int>(i), drones[i], cfg.mass, cfg.visuals);
   x << "  </worldbody>\n";
+  if (cfg.explicit_contacts) WriteContactPairs(x, n, cfg.floor);
 
   // actuators: stateless extras first, then the drones' motors
   const double fmax = MaxMotorThrust();
   const auto spin = MotorSpin();
   x << "  <actuator>\n";
   if (!cfg.extra_actuator_xml.empty()) x << cfg.extra_actuator_xml << "\n";
-  for (size_t i = 0; i < drones.size(); ++i) {
+  for (size_t i = 0; cfg.rotor_actuators && i < drones.size(); ++i) {
     for (int k = 0; k < 4; ++k) {
       const std::string name = MotorName(static_cast<int>(i), k + 1);
       // a counter-clockwise rotor pushes the body clockwise: torque -z
@@ -172,13 +201,13 @@ std::string CrazyflieMjcf(const SwarmConfig& cfg) {
     const int id = static_cast<int>(i);
     const std::string site = DroneName(id) + "_imu";
     x << "    <gyro name=\"" << SensorName(id, "gyro") << "\" site=\"" << site << "\"/>\n";
-    x << "    <accelerometer name=\"" << SensorName(id, "acc") << "\" site=\"" << site << "\"/>\n";
+    if (cfg.accelerometers) {
+      x << "    <accelerometer name=\"" << SensorName(id, "acc") << "\" site=\"" << site
+        << "\"/>\n";
+    }
     x << "    <framequat name=\"" << SensorName(id, "quat") << "\" objtype=\"site\" objname=\""
       << site << "\"/>\n";
     x << "    <framepos name=\"" << SensorName(id, "pos") << "\" objtype=\"site\" objname=\""
-      << site << "\"/>\n";
-    x << "    <velocimeter name=\"" << SensorName(id, "vel") << "\" site=\"" << site << "\"/>\n";
-    x << "    <framelinvel name=\"" << SensorName(id, "linvel") << "\" objtype=\"site\" objname=\""
       << site << "\"/>\n";
   }
   x << "  </sensor>\n";

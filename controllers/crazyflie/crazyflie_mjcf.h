@@ -8,8 +8,8 @@
 // thrust in newtons (ctrl) through a first-order lag (dyntype filter) and
 // produce the yaw reaction torque through the gear's 6th entry. Sensors per
 // drone: "cf<i>_gyro" [rad/s, body], "cf<i>_acc" [m/s^2 specific force,
-// body], "cf<i>_quat" (world attitude, w x y z), "cf<i>_pos" [m, world],
-// "cf<i>_vel" (velocimeter [m/s, body]), "cf<i>_linvel" [m/s, world].
+// body], "cf<i>_quat" (world attitude, w x y z), "cf<i>_pos" [m, world]:
+// what the firmware reads (true velocities are in qvel).
 #ifndef CONTROLLERS_CRAZYFLIE_CRAZYFLIE_MJCF_H_
 #define CONTROLLERS_CRAZYFLIE_CRAZYFLIE_MJCF_H_
 
@@ -40,6 +40,23 @@ struct SwarmConfig {
   std::string integrator = "Euler";     // "Euler", "RK4" or "implicit"
   double motor_tau = kMotorTau;         // [s]; 0 gives instantaneous thrust
   bool floor = true;
+  // false leaves out the render-only geoms (board, arms, motors, rotor discs,
+  // LEDs): massless and never in contact, so the dynamics are the same bit
+  // for bit, and each step is about 40 % cheaper (runs without video)
+  bool visuals = true;
+  // false writes no motor actuators: the rotors are then a cf::Rotors force
+  // model (same lag and forces, O(1) per drone instead of a site
+  // transmission each; see rotors.h) and motor_tau is not used here
+  bool rotor_actuators = true;
+  // true: contacts only from an explicit <contact> list (each drone with the
+  // floor and with every other drone, parameters as MuJoCo's mixing of the
+  // geoms' would give) and no broadphase, which in 2.2.2 costs a 3x3
+  // eigen-decomposition every step; extra_worldbody_xml objects then do not
+  // collide
+  bool explicit_contacts = false;
+  // false writes no accelerometer sensors cf<i>_acc; a cf::Accelerometers
+  // plant state gives the same readings from qacc (accelerometers.h)
+  bool accelerometers = true;
   // raw XML injected into <worldbody> (objects, targets) and cameras
   std::string extra_worldbody_xml;
   std::vector<std::string> cameras;

@@ -70,11 +70,19 @@ void CrazyflieFirmware::Bind(const mjModel* m) {
                 "attitude and 10 ms position loops); use a physics step of 1 ms, "
                 "0.5 ms, 0.25 ms, ...");
   }
-  for (int k = 0; k < 4; ++k) {
+  if (cfg_.rotors && cfg_.drone >= cfg_.rotors->drones()) {
+    throw Error(who + ": the rotor model has " + std::to_string(cfg_.rotors->drones()) +
+                " drones");
+  }
+  for (int k = 0; k < 4 && !cfg_.rotors; ++k) {
     act_[k] = RequireId(m, mjOBJ_ACTUATOR, MotorName(cfg_.drone, k + 1), who);
   }
   gyro_adr_ = SensorAdr(m, SensorName(cfg_.drone, "gyro"), 3, who);
-  acc_adr_ = SensorAdr(m, SensorName(cfg_.drone, "acc"), 3, who);
+  if (cfg_.accelerometers && cfg_.drone >= cfg_.accelerometers->drones()) {
+    throw Error(who + ": the accelerometer model has " +
+                std::to_string(cfg_.accelerometers->drones()) + " drones");
+  }
+  if (!cfg_.accelerometers) acc_adr_ = SensorAdr(m, SensorName(cfg_.drone, "acc"), 3, who);
   quat_adr_ = SensorAdr(m, SensorName(cfg_.drone, "quat"), 4, who);
   pos_adr_ = SensorAdr(m, SensorName(cfg_.drone, "pos"), 3, who);
   const int jnt = RequireId(m, mjOBJ_JOINT, DroneName(cfg_.drone) + "_root", who);
@@ -103,7 +111,11 @@ void CrazyflieFirmware::Reset(const mjModel* m, const mjData* d) {
 void CrazyflieFirmware::Compute(const mjModel* m, mjData* d) {
   if (!initialised_) Reset(m, d);
   if (calls_++ % calls_per_tick_ == 0) Tick(m, d);
-  for (int k = 0; k < 4; ++k) d->ctrl[act_[k]] = PwmToThrust(pwm_[k]);
+  if (cfg_.rotors) {
+    for (int k = 0; k < 4; ++k) cfg_.rotors->SetCommand(cfg_.drone, k, PwmToThrust(pwm_[k]));
+  } else {
+    for (int k = 0; k < 4; ++k) d->ctrl[act_[k]] = PwmToThrust(pwm_[k]);
+  }
 }
 
 void CrazyflieFirmware::Tick(const mjModel* /*m*/, mjData* d) {
@@ -116,10 +128,11 @@ void CrazyflieFirmware::Tick(const mjModel* /*m*/, mjData* d) {
   // estimator: accelerometer prediction, positioning fixes
   mjtNum rot[9];
   mju_quat2Mat(rot, q);
+  const double* acc =
+      cfg_.accelerometers ? cfg_.accelerometers->SpecificForce(cfg_.drone).data() : s + acc_adr_;
   std::array<double, 3> acc_world{};
   for (int r = 0; r < 3; ++r) {
-    acc_world[r] = rot[3 * r] * s[acc_adr_] + rot[3 * r + 1] * s[acc_adr_ + 1] +
-                   rot[3 * r + 2] * s[acc_adr_ + 2];
+    acc_world[r] = rot[3 * r] * acc[0] + rot[3 * r + 1] * acc[1] + rot[3 * r + 2] * acc[2];
   }
   acc_world[2] -= kGravity;
   estimator_.Predict(kTickS, acc_world);

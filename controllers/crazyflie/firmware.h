@@ -9,12 +9,15 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <memory>
 #include <string>
 
+#include "controllers/crazyflie/accelerometers.h"
 #include "controllers/crazyflie/cascade.h"
 #include "controllers/crazyflie/commander.h"
 #include "controllers/crazyflie/estimator.h"
 #include "controllers/crazyflie/mixer.h"
+#include "controllers/crazyflie/rotors.h"
 #include "src/sim/controller.h"
 
 namespace pg::cf {
@@ -29,6 +32,12 @@ struct FirmwareConfig {
   RadioConfig radio;
   WatchdogConfig watchdog;
   double idle_pwm = 0.0;  // firmware idleThrust
+  // null: motor thrust goes to the actuators cf<i>_m1..m4; otherwise to this
+  // rotor model (a model written with rotor_actuators = false)
+  std::shared_ptr<Rotors> rotors;
+  // null: the IMU's specific force is the sensor cf<i>_acc; otherwise this
+  // (a model written with accelerometers = false)
+  std::shared_ptr<const Accelerometers> accelerometers;
 };
 
 class CrazyflieFirmware : public Controller {
@@ -37,7 +46,8 @@ class CrazyflieFirmware : public Controller {
 
   std::string name() const override;
   double period() const override { return cfg_.period_s; }
-  // Finds cf<i>_m1..m4, cf<i>_gyro/_acc/_quat/_pos and cf<i>_root; throws
+  // Finds cf<i>_m1..m4 (unless rotors), cf<i>_gyro/_acc (unless
+  // accelerometers)/_quat/_pos and cf<i>_root; throws
   // pg::Error naming what is missing or a step that does not divide.
   void Bind(const mjModel* m) override;
   // Clears the cascade, radio and estimator; the estimate starts at the

@@ -19,38 +19,47 @@ CubicSpline::CubicSpline(std::vector<double> t, std::vector<Eigen::Vector3d> p,
   }
   m_.assign(n, Eigen::Vector3d::Zero());
   if (n == 2) return;  // straight line
-  // unknowns: second derivatives M_i; rows: continuity of the first
-  // derivative at interior knots plus the two end conditions
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 3);
+  // continuity of the first derivative at interior knot i:
+  //   h0 M_{i-1} + 2 (h0 + h1) M_i + h1 M_{i+1} = 6 (slope_i - slope_{i-1})
+  std::vector<double> lo(n, 0.0), di(n, 0.0), up(n, 0.0);
+  std::vector<Eigen::Vector3d> r(n, Eigen::Vector3d::Zero());
   for (int i = 1; i < n - 1; ++i) {
     const double h0 = t_[i] - t_[i - 1], h1 = t_[i + 1] - t_[i];
-    a(i, i - 1) = h0;
-    a(i, i) = 2.0 * (h0 + h1);
-    a(i, i + 1) = h1;
-    rhs.row(i) = (6.0 * ((p_[i + 1] - p_[i]) / h1 - (p_[i] - p_[i - 1]) / h0)).transpose();
+    lo[i] = h0;
+    di[i] = 2.0 * (h0 + h1);
+    up[i] = h1;
+    r[i] = 6.0 * ((p_[i + 1] - p_[i]) / h1 - (p_[i] - p_[i - 1]) / h0);
   }
-  if (end == SplineEnd::kNatural) {
-    a(0, 0) = a(n - 1, n - 1) = 1.0;
-  } else if (n == 3) {
+  const bool not_a_knot = end == SplineEnd::kNotAKnot;
+  if (not_a_knot && n == 3) {
     // one parabola: constant second derivative
-    a(0, 0) = 1.0;
-    a(0, 1) = -1.0;
-    a(2, 1) = 1.0;
-    a(2, 2) = -1.0;
-  } else {
-    // (M1 - M0) / h0 = (M2 - M1) / h1, likewise at the far end
-    const double h0 = t_[1] - t_[0], h1 = t_[2] - t_[1];
-    a(0, 0) = -1.0 / h0;
-    a(0, 1) = 1.0 / h0 + 1.0 / h1;
-    a(0, 2) = -1.0 / h1;
-    const double g0 = t_[n - 2] - t_[n - 3], g1 = t_[n - 1] - t_[n - 2];
-    a(n - 1, n - 3) = -1.0 / g0;
-    a(n - 1, n - 2) = 1.0 / g0 + 1.0 / g1;
-    a(n - 1, n - 1) = -1.0 / g1;
+    const Eigen::Vector3d m = r[1] / (lo[1] + di[1] + up[1]);
+    m_.assign(3, m);
+    return;
   }
-  const Eigen::MatrixXd m = a.fullPivLu().solve(rhs);
-  for (int i = 0; i < n; ++i) m_[i] = m.row(i).transpose();
+  const double h0 = t_[1] - t_[0], h1 = t_[2] - t_[1];
+  const double g0 = t_[n - 2] - t_[n - 3], g1 = t_[n - 1] - t_[n - 2];
+  if (not_a_knot) {
+    // (M1 - M0) / h0 = (M2 - M1) / h1 gives M0 from M1, M2; substituted
+    // into the first interior row (and likewise at the far end) the system
+    // for M1..M_{n-2} stays tridiagonal and diagonally dominant
+    di[1] = (h0 + h1) * (2.0 + h0 / h1);
+    up[1] = (h1 * h1 - h0 * h0) / h1;
+    di[n - 2] = (g0 + g1) * (2.0 + g1 / g0);
+    lo[n - 2] = (g0 * g0 - g1 * g1) / g0;
+  }
+  // Thomas algorithm on rows 1..n-2 (natural ends: M0 = M_{n-1} = 0)
+  for (int i = 2; i < n - 1; ++i) {
+    const double w = lo[i] / di[i - 1];
+    di[i] -= w * up[i - 1];
+    r[i] -= w * r[i - 1];
+  }
+  m_[n - 2] = r[n - 2] / di[n - 2];
+  for (int i = n - 3; i >= 1; --i) m_[i] = (r[i] - up[i] * m_[i + 1]) / di[i];
+  if (not_a_knot) {
+    m_[0] = ((h0 + h1) * m_[1] - h0 * m_[2]) / h1;
+    m_[n - 1] = ((g0 + g1) * m_[n - 2] - g1 * m_[n - 3]) / g0;
+  }
 }
 
 Reference CubicSpline::At(double t) const {

@@ -134,6 +134,7 @@ std::vector<ComparisonRow> RunComparison(const HuntSetup& base) {
       for (bool avoid : {true, false}) {
         for (bool downwash : {false, true}) {
           HuntSetup s = base;
+          s.visuals = false;  // no video in the grid
           s.design = design == 3 ? 1 : design;
           s.improvement = design == 3;
           s.motion = motion;

@@ -58,6 +58,9 @@ struct HuntSetup {
   // plant
   double mass = 0.027;
   double timestep = 0.001;
+  // render-only geoms in the model (off for runs without video: same
+  // dynamics bit for bit, cheaper steps)
+  bool visuals = true;
   bool positioning_noise = true;
   double positioning_std = 0.001;
   double duration = 25.0;

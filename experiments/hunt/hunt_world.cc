@@ -114,6 +114,13 @@ HuntWorld::HuntWorld(const HuntSetup& setup) : setup_(setup) {
   cf::SwarmConfig sc;
   sc.mass = setup.mass;
   sc.timestep = setup.timestep;
+  sc.visuals = setup.visuals;
+  // rotors as a force model: the same lag and forces, O(1) per drone
+  sc.rotor_actuators = false;
+  // drone-floor and drone-drone pairs only: no broadphase
+  sc.explicit_contacts = true;
+  // IMU specific force from qacc: no post-constraint pass
+  sc.accelerometers = false;
   for (int i = 0; i <= n; ++i) {
     cf::DroneSpec d;
     const Vec start = i < n ? HunterStart(setup, i) : TargetPoint(setup, 0.0);
@@ -127,11 +134,15 @@ HuntWorld::HuntWorld(const HuntSetup& setup) : setup_(setup) {
   }
   auto model = LoadModelString(cf::CrazyflieMjcf(sc), "hunt");
   sim_ = std::make_unique<Simulation>(model);
+  rotors_ = std::make_shared<cf::Rotors>(n + 1);
+  accelerometers_ = std::make_shared<cf::Accelerometers>(n + 1);
   std::vector<cf::CrazyflieFirmware*> raw;
   for (int i = 0; i <= n; ++i) {
     cf::FirmwareConfig fc;
     fc.drone = i;
     fc.period_s = setup.timestep;
+    fc.rotors = rotors_;
+    fc.accelerometers = accelerometers_;
     fc.positioning.noise = setup.positioning_noise;
     fc.positioning.noise_std_m = setup.positioning_std;
     fc.positioning.seed =
@@ -144,8 +155,14 @@ HuntWorld::HuntWorld(const HuntSetup& setup) : setup_(setup) {
   script_ = std::make_shared<HuntScript>(setup_, raw);
   sim_->AddController(script_);
   for (auto& f : firmware_) sim_->AddController(f);
-  if (setup.downwash)
-    sim_->AddForceModel(std::make_shared<cf::Downwash>(n + 1));
+  sim_->AddForceModel(rotors_);
+  sim_->AddPlantState(rotors_);
+  sim_->AddPlantState(accelerometers_);
+  if (setup.downwash) {
+    auto downwash = std::make_shared<cf::Downwash>(n + 1);
+    downwash->ReadThrustFrom(rotors_);
+    sim_->AddForceModel(downwash);
+  }
   sim_->Start();
   for (int i = 0; i <= n; ++i) {
     const int j =

@@ -59,6 +59,8 @@ class HuntWorld {
  private:
   HuntSetup setup_;
   std::unique_ptr<Simulation> sim_;
+  std::shared_ptr<cf::Rotors> rotors_;
+  std::shared_ptr<cf::Accelerometers> accelerometers_;
   std::vector<std::shared_ptr<cf::CrazyflieFirmware>> firmware_;
   std::shared_ptr<HuntScript> script_;
   std::vector<int> qpos_, qvel_;

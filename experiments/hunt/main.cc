@@ -42,6 +42,7 @@ void SweepAlphas(RunContext& ctx, const HuntSetup& base) {
   nlohmann::json out = nlohmann::json::array();
   for (const double a : {0.03, base.alphas.alpha1, 0.3}) {
     HuntSetup s = base;
+    s.visuals = false;
     s.design = 2;
     s.alphas.alpha1 = a;
     s.alphas.alpha2 = a;
@@ -66,8 +67,8 @@ void SweepAlphas(RunContext& ctx, const HuntSetup& base) {
 }
 
 void Run(RunContext& ctx) {
-  const HuntSetup setup =
-      HuntSetupFromParams(ctx.params, ctx.seed, ctx.duration);
+  HuntSetup setup = HuntSetupFromParams(ctx.params, ctx.seed, ctx.duration);
+  setup.visuals = ctx.video;
   HuntRun run(setup);
   HuntWorld& world = run.world();
   HuntLog log(ctx.folder.Path("hunt.csv"), setup.hunters);

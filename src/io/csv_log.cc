@@ -36,10 +36,17 @@ void CsvLog::Log(std::span<const double> values) {
                 " values for " + std::to_string(columns_.size()) + " columns");
   }
   if (calls_++ % decimation_ != 0) return;
+  // shortest round-trip text, written in place (no string per value)
   line_.clear();
+  char buf[32];
   for (size_t i = 0; i < values.size(); ++i) {
     if (i) line_ += ',';
-    line_ += FormatDouble(values[i]);
+    const double x = values[i];
+    if (std::isfinite(x)) {
+      line_.append(buf, std::to_chars(buf, buf + sizeof(buf), x).ptr);
+    } else {
+      line_ += FormatDouble(x);
+    }
   }
   line_ += '\n';
   out_.stream() << line_;

@@ -50,6 +50,23 @@ class ForceModel {
   virtual void Apply(const mjModel* m, mjData* d, mjtNum* qfrc) = 0;
 };
 
+// Plant state kept outside mjData (motor lags applied through a ForceModel,
+// sensors computed from the step's accelerations): Advance() runs once after
+// every completed physics step, when d still holds that step's forward pass
+// (xpos, xmat, qacc of the state at its start), so forces evaluated during a
+// step see the state at its start, whatever the integrator and mode.
+class PlantState {
+ public:
+  virtual ~PlantState() = default;
+  virtual std::string name() const = 0;
+  virtual void Bind(const mjModel* m) = 0;
+  // Initial state, from the data after mj_forward (Simulation::Start and
+  // Simulation::Reset).
+  virtual void Reset(const mjModel* m, const mjData* d) = 0;
+  // One step of length m->opt.timestep, from the inputs written during it.
+  virtual void Advance(const mjModel* m, const mjData* d) = 0;
+};
+
 }  // namespace pg
 
 #endif  // PG_SIM_CONTROLLER_H_

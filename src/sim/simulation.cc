@@ -56,6 +56,11 @@ void Simulation::AddForceModel(std::shared_ptr<ForceModel> force_model) {
   force_models_.push_back(std::move(force_model));
 }
 
+void Simulation::AddPlantState(std::shared_ptr<PlantState> plant_state) {
+  if (started_) throw Error("Simulation: add plant states before the first step");
+  plant_states_.push_back(std::move(plant_state));
+}
+
 void Simulation::Start() {
   if (started_) return;
   const double dt = model_->opt.timestep;
@@ -75,11 +80,13 @@ void Simulation::Start() {
     s.divisor = static_cast<std::int64_t>(n);
   }
   for (auto& f : force_models_) f->Bind(model_.get());
+  for (auto& p : plant_states_) p->Bind(model_.get());
   started_ = true;
   // the state set before the first step is kept; controllers start afresh
   tick_ = 0;
   control_done_tick_ = -1;
   mj_forward(model_.get(), data_.get());
+  for (auto& p : plant_states_) p->Reset(model_.get(), data_.get());
   for (auto& s : controllers_) s.controller->Reset(model_.get(), data_.get());
 }
 
@@ -97,8 +104,10 @@ void Simulation::Reset(int key) {
   tick_ = 0;
   control_done_tick_ = -1;
   control_hook_calls_ = 0;
+
   for (int i = 0; i < mjNWARNING; ++i) warnings_seen_[i] = 0;
   mj_forward(model_.get(), data_.get());
+  for (auto& p : plant_states_) p->Reset(model_.get(), data_.get());
   for (auto& s : controllers_) s.controller->Reset(model_.get(), data_.get());
 }
 
@@ -153,6 +162,7 @@ void Simulation::Step() {
     }
     in_step_ = false;
   }
+  for (auto& p : plant_states_) p->Advance(m, d);
   ++tick_;
   if (options_.check_divergence) CheckDivergence(t_before);
 }

@@ -51,6 +51,9 @@ class Simulation : public CallbackTarget {
   // Attach before the first Step. Controllers run in the order added.
   void AddController(std::shared_ptr<Controller> controller);
   void AddForceModel(std::shared_ptr<ForceModel> force_model);
+  // Advanced after every step, in the order added; Start() and Reset() reset
+  // them after their mj_forward.
+  void AddPlantState(std::shared_ptr<PlantState> plant_state);
 
   // Resets data (to keyframe `key` if >= 0) and every controller.
   void Reset(int key = -1);
@@ -87,6 +90,7 @@ class Simulation : public CallbackTarget {
   SimulationOptions options_;
   std::vector<Scheduled> controllers_;
   std::vector<std::shared_ptr<ForceModel>> force_models_;
+  std::vector<std::shared_ptr<PlantState>> plant_states_;
   std::array<int, mjNWARNING> warnings_seen_{};
   std::int64_t tick_ = 0;
   std::int64_t control_done_tick_ = -1;

@@ -1,0 +1,98 @@
+// The hunting experiment's default run (4 hunters, design 1, static target,
+// LQR path, avoidance on, video off): a whole 25 s run per iteration —
+// take-off, hunting, metrics and the 100 Hz CSV log — against a bare
+// mj_step loop on the same model with the drones held up by a constant
+// force, tilted 1 degree (see crazyflie_bench.cc for why), in the same run. Items are
+// physics steps; the real-time factor is printed from the run's own rate.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "bench/ratio_reporter.h"
+#include "controllers/crazyflie/params.h"
+#include "experiments/hunt/hunt_metrics.h"
+#include "experiments/hunt/hunt_report.h"
+#include "src/sim/model.h"
+
+namespace pg {
+namespace {
+
+using hunt_exp::HuntSetup;
+
+HuntSetup DefaultSetup() {
+  HuntSetup s;
+  s.duration = 25.0;
+  s.visuals = false;  // as the experiment does without video
+  return s;
+}
+
+std::string LogPath() {
+  return (std::filesystem::temp_directory_path() / "pg_bench_hunt.csv").string();
+}
+
+void BM_HuntRun(benchmark::State& state) {
+  const HuntSetup setup = DefaultSetup();
+  long steps = 0;
+  for (auto _ : state) {
+    hunt_exp::HuntRun run(setup);
+    hunt_exp::HuntLog log(LogPath(), setup.hunters);
+    while (!run.Done()) {
+      if (run.Step()) log.Log(run.world(), run.metrics(), run.world().sim().time());
+      ++steps;
+    }
+    log.Close();
+    benchmark::DoNotOptimize(run.Summary().encircle_time_s);
+  }
+  std::filesystem::remove(LogPath());
+  state.SetItemsProcessed(steps);
+}
+
+void BM_BareStep(benchmark::State& state) {
+  // the hunt's own model (no motor actuators: the rotors are a force model),
+  // every drone tilted 1 degree and held up by a constant applied force
+  // equal to its weight
+  hunt_exp::HuntWorld world(DefaultSetup());
+  const mjModel* m = world.sim().model();
+  DataPtr d(mj_makeData(m));
+  const double weight = DefaultSetup().mass * cf::kGravity;
+  auto reset = [&] {
+    mj_resetData(m, d.get());
+    const double h = 0.5 * M_PI / 180;
+    for (int j = 0; j < m->njnt; ++j) {
+      mjtNum* q = d->qpos + m->jnt_qposadr[j];
+      q[2] = 1.0;
+      q[3] = std::cos(h);
+      q[4] = std::sin(h);
+      q[5] = q[6] = 0;
+      d->qfrc_applied[m->jnt_dofadr[j] + 2] = weight;
+    }
+  };
+  reset();
+  long k = 0;
+  for (auto _ : state) {
+    mj_step(m, d.get());
+    if (++k % 2000 == 0) reset();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+BENCHMARK(BM_BareStep)->MinTime(2.0);
+BENCHMARK(BM_HuntRun)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+}  // namespace
+}  // namespace pg
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  pg::bench::RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.PrintRatio("BM_HuntRun", "BM_BareStep");
+  const double dt = pg::DefaultSetup().timestep;
+  for (const char* name : {"BM_HuntRun", "BM_BareStep"}) {
+    std::printf("real time %-12s = %.1fx\n", name, reporter.Rate(name) * dt);
+  }
+  benchmark::Shutdown();
+  return 0;
+}
