@@ -8,7 +8,9 @@
 // Specific force of drone i [m/s^2, body frame]: R^T (a - g), a the world
 // acceleration of the body origin (the free joint's translational qacc),
 // g = (0, 0, -9.81). Updated after every step from that step's forward pass,
-// as the sensor is, so a controller reads the same step's value either way.
+// as the sensor is, so a controller reads the same step's value either way
+// (Euler and implicit; with RK4 the sensor keeps the first stage's value,
+// this the last stage's).
 #ifndef CONTROLLERS_CRAZYFLIE_ACCELEROMETERS_H_
 #define CONTROLLERS_CRAZYFLIE_ACCELEROMETERS_H_
 

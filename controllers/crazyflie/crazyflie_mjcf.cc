@@ -20,6 +20,14 @@ std::string Num(double v) {
   return s.str();
 }
 
+// all 17 digits: MuJoCo clamps to the same double as cf::Rotors
+std::string Exact(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
 std::string Vec(std::initializer_list<double> v) {
   std::string out;
   for (double x : v) {
@@ -190,7 +198,7 @@ std::string CrazyflieMjcf(const SwarmConfig& cfg) {
         x << " dyntype=\"filter\" dynprm=\"" << Num(cfg.motor_tau) << "\"";
       }
       x << " gaintype=\"fixed\" gainprm=\"1\" biastype=\"none\" ctrllimited=\"true\""
-        << " ctrlrange=\"0 " << Num(fmax) << "\" gear=\"" << Vec({0, 0, 1, 0, 0, yaw_gear})
+        << " ctrlrange=\"0 " << Exact(fmax) << "\" gear=\"" << Vec({0, 0, 1, 0, 0, yaw_gear})
         << "\"/>\n";
     }
   }

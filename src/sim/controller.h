@@ -52,9 +52,10 @@ class ForceModel {
 
 // Plant state kept outside mjData (motor lags applied through a ForceModel,
 // sensors computed from the step's accelerations): Advance() runs once after
-// every completed physics step, when d still holds that step's forward pass
-// (xpos, xmat, qacc of the state at its start), so forces evaluated during a
-// step see the state at its start, whatever the integrator and mode.
+// every completed physics step, so forces evaluated during a step see the
+// state at its start, whatever the integrator and mode. With Euler and
+// implicit, d then still holds that step's forward pass (xmat, qacc of the
+// state at its start); with RK4, its last stage's.
 class PlantState {
  public:
   virtual ~PlantState() = default;

@@ -86,14 +86,18 @@ TEST(HuntRunTest, SimultaneousPlanArrivesTogether) {
   EXPECT_LT(m.arrival_spread_s, d1.arrival_spread_s);
 }
 
-TEST(HuntRunTest, TwoRunsAreBitIdentical) {
+// the same run twice with the visual geoms (video on), once without them
+// (video off): the same trajectories and metrics, bit for bit
+TEST(HuntRunTest, RunsAreBitIdenticalWithAndWithoutVideoGeoms) {
   HuntSetup s;
   s.design = 2;
   s.motion = TargetMotion::kCircle;
   s.downwash = true;
   s.duration = 6.0;
-  std::vector<double> trace[2];
-  for (auto& tr : trace) {
+  std::vector<double> trace[3];
+  for (int r = 0; r < 3; ++r) {
+    std::vector<double>& tr = trace[r];
+    s.visuals = r < 2;
     HuntRun run(s);
     while (!run.Done()) {
       if (!run.Step()) continue;
@@ -105,9 +109,12 @@ TEST(HuntRunTest, TwoRunsAreBitIdentical) {
     const HuntSummary m = run.Summary();
     tr.insert(tr.end(), {m.min_distance_m, static_cast<double>(m.switches)});
   }
-  ASSERT_EQ(trace[0].size(), trace[1].size());
-  EXPECT_EQ(0, std::memcmp(trace[0].data(), trace[1].data(),
-                           trace[0].size() * sizeof(double)));
+  for (int r = 1; r < 3; ++r) {
+    ASSERT_EQ(trace[0].size(), trace[r].size());
+    EXPECT_EQ(0, std::memcmp(trace[0].data(), trace[r].data(),
+                             trace[0].size() * sizeof(double)))
+        << "run " << r;
+  }
 }
 
 TEST(HuntRunTest, FirmwarePathFollowsACirclingTarget) {
