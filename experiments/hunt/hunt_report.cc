@@ -97,28 +97,37 @@ void HuntLog::SavePlots(
   PlotFigure top{"Top view (x-y)", "x [m]", "y [m]", {}, true};
   PlotFigure side{"Side view (x-z)", "x [m]", "z [m]", {}, true};
   PlotFigure err{"Vertex error", "t [s]", "[m]", {}};
+  PlotFigure3 persp{"Trajectories (3D)", "x [m]", "y [m]", "z [m]", {}};
   const int shown = std::min(n_, 12);
   for (int i = 0; i < shown; ++i) {
     top.series.push_back({Name(i, n_), x_[i], y_[i]});
     side.series.push_back({Name(i, n_), x_[i], z_[i]});
+    persp.series.push_back({Name(i, n_), x_[i], y_[i], z_[i]});
     err.series.push_back({Name(i, n_), t_, err_[i]});
   }
   top.series.push_back({"target", x_[n_], y_[n_], "lines", 2});
   side.series.push_back({"target", x_[n_], z_[n_], "lines", 2});
+  persp.series.push_back({"target", x_[n_], y_[n_], z_[n_], "lines", 2});
   // final vertices as points
   const std::vector<Vec> v =
       world.script().planner().Vertices(world.Position(n_));
   PlotSeries vx{"vertices", {}, {}, "points"}, vz{"vertices", {}, {}, "points"};
+  PlotSeries3 v3{"vertices", {}, {}, {}, "points"};
   for (const Vec& p : v) {
     vx.x.push_back(p.x());
     vx.y.push_back(p.y());
     vz.x.push_back(p.x());
     vz.y.push_back(p.z());
+    v3.x.push_back(p.x());
+    v3.y.push_back(p.y());
+    v3.z.push_back(p.z());
   }
   top.series.push_back(vx);
   side.series.push_back(vz);
+  persp.series.push_back(v3);
   ::pg::SavePlot(top, path_of("plots/top_view.png"));
   ::pg::SavePlot(side, path_of("plots/side_view.png"));
+  ::pg::SavePlot3(persp, path_of("plots/trajectories_3d.png"));
   ::pg::SavePlots({err,
                    {"Minimum pairwise distance",
                     "t [s]",

@@ -1,6 +1,10 @@
 // Line plots as PNG files, drawn by gnuplot (Debian package gnuplot-nox,
-// pngcairo terminal). Data and script go to gnuplot through a temporary
-// folder; the PNG is written under a temporary name and renamed.
+// pngcairo terminal): 2D plots (plot) and 3D perspective plots (splot).
+// Data and script go to gnuplot through a temporary folder; the PNG is
+// written under a temporary name and renamed. Values are plotted as given
+// (no unit conversion): the caller's labels name the units. Non-finite
+// values (NaN, inf) are undefined points that gnuplot leaves out; a series
+// with no finite point is not drawn, and a figure with none says "no data".
 #ifndef PG_IO_PLOT_H_
 #define PG_IO_PLOT_H_
 
@@ -38,6 +42,41 @@ void SavePlot(const PlotFigure& figure, const std::string& png_path);
 // Several figures stacked vertically in one PNG (shared width).
 void SavePlots(const std::vector<PlotFigure>& figures,
                const std::string& png_path);
+
+// One curve or point set in 3D; a point is (x[k], y[k], z[k]) for k below
+// the shortest of the three, in the caller's frame and units (trajectories:
+// world frame, z up, metres).
+struct PlotSeries3 {
+  std::string label;
+  std::vector<double> x;
+  std::vector<double> y;
+  std::vector<double> z;
+  // gnuplot style: "lines", "points", "linespoints"
+  std::string style = "lines";
+  // optional gnuplot dash type (1 = solid, 2 = dashed, ...)
+  int dash = 1;
+};
+
+// A 3D perspective view (gnuplot splot). The x-y plane is drawn at the
+// bottom of the z range.
+struct PlotFigure3 {
+  std::string title;
+  std::string xlabel;
+  std::string ylabel;
+  std::string zlabel;
+  std::vector<PlotSeries3> series;
+  bool equal_axes = true;  // same scale on x, y and z (set view equal xyz)
+  // viewing angles in degrees (gnuplot set view): rotation about the screen
+  // x axis (0 = looking straight down z), then about the new z axis
+  double view_rot_x = 60;
+  double view_rot_z = 30;
+  int width = 900;
+  int height = 700;
+};
+
+// Draws one 3D figure to `png_path`. Throws pg::Error if gnuplot is missing
+// or fails, naming the file; nothing is left under `png_path` then.
+void SavePlot3(const PlotFigure3& figure, const std::string& png_path);
 
 }  // namespace pg
 
