@@ -9,15 +9,19 @@
 #include "bench/ratio_reporter.h"
 #include "controllers/crazyflie/crazyflie_mjcf.h"
 #include "controllers/crazyflie/firmware.h"
+#include "controllers/crazyflie/lean_plant.h"
 #include "controllers/crazyflie/thrust_map.h"
 #include "src/sim/simulation.h"
 
 namespace pg {
 namespace {
 
-// n drones hovering 1 m up on a grid 0.5 m apart, motors at hover thrust
-ModelPtr SwarmModel(int n) {
+// n drones hovering 1 m up on a grid 0.5 m apart, motors at hover thrust;
+// lean: without visual geoms, motor actuators, accelerometer sensors and
+// broadphase (cf::Rotors and cf::Accelerometers stand in)
+ModelPtr SwarmModel(int n, bool lean = false) {
   cf::SwarmConfig sc;
+  if (lean) cf::MakeLean(sc, false);
   for (int i = 0; i < n; ++i) {
     cf::DroneSpec d;
     d.pos = {0.5 * (i % 8), 0.5 * (i / 8), 1.0};
@@ -88,10 +92,37 @@ void BM_FirmwareHover(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// the same firmware swarm on the lean plant (what hunt runs)
+// the same firmware swarm on the lean plant (what hunt and swarm_flight run)
+void BM_LeanFirmwareHover(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  ModelPtr m = SwarmModel(n, true);
+  Simulation sim(m);
+  cf::LeanPlant plant(sim, n);
+  std::vector<std::shared_ptr<cf::CrazyflieFirmware>> fw;
+  for (int i = 0; i < n; ++i) {
+    cf::FirmwareConfig fc;
+    fc.drone = i;
+    fc.positioning.seed = 10 + i;
+    plant.Configure(fc);
+    fw.push_back(std::make_shared<cf::CrazyflieFirmware>(fc));
+    sim.AddController(fw.back());
+  }
+  sim.Start();
+  const double hover = cf::kMass * cf::kGravity / 4;
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < 4; ++k) plant.rotors()->SetThrust(i, k, hover);
+    fw[i]->commander().send_position_setpoint(0.5 * (i % 8), 0.5 * (i / 8), 1.0, 0);
+  }
+  for (auto _ : state) sim.Step();
+  state.SetItemsProcessed(state.iterations());
+}
+
 BENCHMARK(BM_BareHover)
     ->ArgsProduct({{1, 4, 16, 64}, {0, 1}})
     ->MinTime(1.0);
 BENCHMARK(BM_FirmwareHover)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->MinTime(1.0);
+BENCHMARK(BM_LeanFirmwareHover)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->MinTime(1.0);
 
 }  // namespace
 }  // namespace pg
@@ -105,6 +136,9 @@ int main(int argc, char** argv) {
                         std::string("BM_BareHover/") + n + "/1");
     reporter.PrintRatio(std::string("BM_FirmwareHover/") + n,
                         std::string("BM_BareHover/") + n + "/0");
+    // lean plant with firmware against the full plant's bare step
+    reporter.PrintRatio(std::string("BM_LeanFirmwareHover/") + n,
+                        std::string("BM_BareHover/") + n + "/1");
   }
   benchmark::Shutdown();
   return 0;

@@ -6,6 +6,7 @@
 
 #include "controllers/crazyflie/aero.h"
 #include "controllers/crazyflie/crazyflie_mjcf.h"
+#include "controllers/crazyflie/lean_plant.h"
 #include "controllers/crazyflie/thrust_map.h"
 #include "src/sim/free_body.h"
 #include "src/sim/model.h"
@@ -114,13 +115,9 @@ HuntWorld::HuntWorld(const HuntSetup& setup) : setup_(setup) {
   cf::SwarmConfig sc;
   sc.mass = setup.mass;
   sc.timestep = setup.timestep;
-  sc.visuals = setup.visuals;
-  // rotors as a force model: the same lag and forces, O(1) per drone
-  sc.rotor_actuators = false;
-  // drone-floor and drone-drone pairs only: no broadphase
-  sc.explicit_contacts = true;
-  // IMU specific force from qacc: no post-constraint pass
-  sc.accelerometers = false;
+  // rotors as a force model, accelerometers from qacc, explicit contact
+  // pairs; the visual geoms only for the video (same dynamics either way)
+  cf::MakeLean(sc, setup.visuals);
   for (int i = 0; i <= n; ++i) {
     cf::DroneSpec d;
     const Vec start = i < n ? HunterStart(setup, i) : TargetPoint(setup, 0.0);
@@ -134,15 +131,13 @@ HuntWorld::HuntWorld(const HuntSetup& setup) : setup_(setup) {
   }
   auto model = LoadModelString(cf::CrazyflieMjcf(sc), "hunt");
   sim_ = std::make_unique<Simulation>(model);
-  rotors_ = std::make_shared<cf::Rotors>(n + 1);
-  accelerometers_ = std::make_shared<cf::Accelerometers>(n + 1);
+  plant_ = std::make_unique<cf::LeanPlant>(*sim_, n + 1);
   std::vector<cf::CrazyflieFirmware*> raw;
   for (int i = 0; i <= n; ++i) {
     cf::FirmwareConfig fc;
     fc.drone = i;
     fc.period_s = setup.timestep;
-    fc.rotors = rotors_;
-    fc.accelerometers = accelerometers_;
+    plant_->Configure(fc);
     fc.positioning.noise = setup.positioning_noise;
     fc.positioning.noise_std_m = setup.positioning_std;
     fc.positioning.seed =
@@ -155,14 +150,7 @@ HuntWorld::HuntWorld(const HuntSetup& setup) : setup_(setup) {
   script_ = std::make_shared<HuntScript>(setup_, raw);
   sim_->AddController(script_);
   for (auto& f : firmware_) sim_->AddController(f);
-  sim_->AddForceModel(rotors_);
-  sim_->AddPlantState(rotors_);
-  sim_->AddPlantState(accelerometers_);
-  if (setup.downwash) {
-    auto downwash = std::make_shared<cf::Downwash>(n + 1);
-    downwash->ReadThrustFrom(rotors_);
-    sim_->AddForceModel(downwash);
-  }
+  if (setup.downwash) plant_->AddAero(*sim_, std::make_shared<cf::Downwash>(n + 1));
   sim_->Start();
   for (int i = 0; i <= n; ++i) {
     const int j =

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "controllers/crazyflie/firmware.h"
+#include "controllers/crazyflie/lean_plant.h"
 #include "controllers/hunting/tracker.h"
 #include "experiments/hunt/hunt_planner.h"
 #include "src/sim/simulation.h"
@@ -59,8 +60,7 @@ class HuntWorld {
  private:
   HuntSetup setup_;
   std::unique_ptr<Simulation> sim_;
-  std::shared_ptr<cf::Rotors> rotors_;
-  std::shared_ptr<cf::Accelerometers> accelerometers_;
+  std::unique_ptr<cf::LeanPlant> plant_;
   std::vector<std::shared_ptr<cf::CrazyflieFirmware>> firmware_;
   std::shared_ptr<HuntScript> script_;
   std::vector<int> qpos_, qvel_;

@@ -36,7 +36,8 @@ std::vector<std::string> Columns(int n) {
 }
 
 void Run(RunContext& ctx) {
-  const SwarmSetup setup = SwarmSetupFromParams(ctx.params, ctx.seed, ctx.duration);
+  SwarmSetup setup = SwarmSetupFromParams(ctx.params, ctx.seed, ctx.duration);
+  setup.visuals = ctx.video;
   SwarmFlight flight(setup);
   const SwarmSetup& plan = flight.setup();
   const int n = flight.n();

@@ -123,6 +123,8 @@ SwarmFlight::SwarmFlight(const SwarmSetup& setup)
   cf::SwarmConfig sc;
   sc.mass = setup.mass;
   sc.timestep = setup.timestep;
+  // the lean plant: the full plant's dynamics at a fraction of the cost
+  cf::MakeLean(sc, setup.visuals);
   const std::vector<Vec3> floor = FloorGrid(n, setup.formation.spacing);
   for (int i = 0; i < n; ++i) {
     cf::DroneSpec d;
@@ -136,6 +138,7 @@ SwarmFlight::SwarmFlight(const SwarmSetup& setup)
   }
   auto model = LoadModelString(cf::CrazyflieMjcf(sc), "swarm");
   sim_ = std::make_unique<Simulation>(model);
+  plant_ = std::make_unique<cf::LeanPlant>(*sim_, n);
 
   // host script first, then one firmware per drone
   std::vector<cf::CrazyflieFirmware*> raw;
@@ -143,6 +146,7 @@ SwarmFlight::SwarmFlight(const SwarmSetup& setup)
     cf::FirmwareConfig fc;
     fc.drone = i;
     fc.period_s = setup.timestep;
+    plant_->Configure(fc);
     fc.positioning.noise = setup.positioning_noise;
     fc.positioning.noise_std_m = setup.positioning_std;
     fc.positioning.seed = StreamSeed(setup.seed, "positioning/" + std::to_string(i));
@@ -155,9 +159,9 @@ SwarmFlight::SwarmFlight(const SwarmSetup& setup)
   script_ = std::make_shared<SwarmScript>(setup_, formation_, raw);
   sim_->AddController(script_);
   for (auto& f : firmware_) sim_->AddController(f);
-  if (setup.rotor_drag) sim_->AddForceModel(std::make_shared<cf::RotorDrag>(n));
-  if (setup.ground_effect) sim_->AddForceModel(std::make_shared<cf::GroundEffect>(n));
-  if (setup.downwash) sim_->AddForceModel(std::make_shared<cf::Downwash>(n));
+  if (setup.rotor_drag) plant_->AddAero(*sim_, std::make_shared<cf::RotorDrag>(n));
+  if (setup.ground_effect) plant_->AddAero(*sim_, std::make_shared<cf::GroundEffect>(n));
+  if (setup.downwash) plant_->AddAero(*sim_, std::make_shared<cf::Downwash>(n));
   if (setup.debug_nan_at >= 0) {
     sim_->AddForceModel(std::make_shared<NanForceInjection>(setup.debug_nan_at));
   }

@@ -9,6 +9,7 @@
 
 #include "controllers/crazyflie/crazyflie_mjcf.h"
 #include "controllers/crazyflie/firmware.h"
+#include "controllers/crazyflie/lean_plant.h"
 #include "experiments/swarm_flight/formation.h"
 #include "src/io/params.h"
 #include "src/sim/simulation.h"
@@ -29,6 +30,9 @@ struct SwarmSetup {
   double radio_latency = 0.0;      // s
   double radio_loss = 0.0;         // 0..1
   bool rotor_drag = false, ground_effect = false, downwash = false;
+  // render-only geoms in the model (the video); the dynamics are the same
+  // bit for bit without them
+  bool visuals = true;
   std::uint64_t seed = 1;
 
   double formation_start() const { return takeoff_s + 0.5 + move_s; }
@@ -80,6 +84,7 @@ class SwarmFlight {
   SwarmSetup setup_;
   Formation formation_;
   std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<cf::LeanPlant> plant_;
   std::vector<std::shared_ptr<cf::CrazyflieFirmware>> firmware_;
   std::shared_ptr<SwarmScript> script_;
   std::vector<int> qpos_;

@@ -1,4 +1,4 @@
-// The lean plant (SwarmConfig with visuals, rotor_actuators,
+// The lean plant (lean_plant.h: SwarmConfig with visuals, rotor_actuators,
 // accelerometers off and explicit_contacts on, plus cf::Rotors and
 // cf::Accelerometers) against the full one: the same forces, motor lag,
 // accelerometer readings and contacts, and the same closed-loop flight.
@@ -13,6 +13,7 @@
 #include "controllers/crazyflie/accelerometers.h"
 #include "controllers/crazyflie/crazyflie_mjcf.h"
 #include "controllers/crazyflie/firmware.h"
+#include "controllers/crazyflie/lean_plant.h"
 #include "controllers/crazyflie/params.h"
 #include "controllers/crazyflie/rotors.h"
 #include "src/sim/error.h"
@@ -25,10 +26,7 @@ namespace {
 using ::testing::HasSubstr;
 
 SwarmConfig Lean(SwarmConfig sc) {
-  sc.visuals = false;
-  sc.rotor_actuators = false;
-  sc.accelerometers = false;
-  sc.explicit_contacts = true;
+  MakeLean(sc, false);
   return sc;
 }
 
@@ -190,8 +188,8 @@ class Script : public Controller {
 
 std::vector<double> Fly(const SwarmConfig& sc, bool lean, double t_end) {
   Simulation sim(LoadModelString(CrazyflieMjcf(sc), "flight"));
-  auto rotors = std::make_shared<Rotors>(2);
-  auto acc = std::make_shared<Accelerometers>(2);
+  std::unique_ptr<LeanPlant> plant;
+  if (lean) plant = std::make_unique<LeanPlant>(sim, 2);
   std::vector<std::shared_ptr<CrazyflieFirmware>> fw;
   std::vector<CrazyflieFirmware*> raw;
   for (int i = 0; i < 2; ++i) {
@@ -199,20 +197,12 @@ std::vector<double> Fly(const SwarmConfig& sc, bool lean, double t_end) {
     fc.drone = i;
     fc.positioning.seed = 10 + i;
     fc.radio.seed = 20 + i;
-    if (lean) {
-      fc.rotors = rotors;
-      fc.accelerometers = acc;
-    }
+    if (plant) plant->Configure(fc);
     fw.push_back(std::make_shared<CrazyflieFirmware>(fc));
     raw.push_back(fw.back().get());
   }
   sim.AddController(std::make_shared<Script>(raw));
   for (auto& f : fw) sim.AddController(f);
-  if (lean) {
-    sim.AddForceModel(rotors);
-    sim.AddPlantState(rotors);
-    sim.AddPlantState(acc);
-  }
   sim.StepUntil(t_end);
   const mjData* d = sim.data();
   return std::vector<double>(d->qpos, d->qpos + sim.model()->nq);
