@@ -2,8 +2,9 @@
 // LQR path, avoidance on, video off): a whole 25 s run per iteration —
 // take-off, hunting, metrics and the 100 Hz CSV log — against a bare
 // mj_step loop on the same model with the drones held up by a constant
-// force, tilted 1 degree (see crazyflie_bench.cc for why), in the same run. Items are
-// physics steps; the real-time factor is printed from the run's own rate.
+// force, tilted 1 degree (see crazyflie_bench.cc for why), in the same run.
+// Items are physics steps; the real-time factor is printed from the run's own
+// rate.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -29,7 +30,8 @@ HuntSetup DefaultSetup() {
 }
 
 std::string LogPath() {
-  return (std::filesystem::temp_directory_path() / "pg_bench_hunt.csv").string();
+  return (std::filesystem::temp_directory_path() / "pg_bench_hunt.csv")
+      .string();
 }
 
 void BM_HuntRun(benchmark::State& state) {
@@ -39,7 +41,8 @@ void BM_HuntRun(benchmark::State& state) {
     hunt_exp::HuntRun run(setup);
     hunt_exp::HuntLog log(LogPath(), setup.hunters);
     while (!run.Done()) {
-      if (run.Step()) log.Log(run.world(), run.metrics(), run.world().sim().time());
+      if (run.Step())
+        log.Log(run.world(), run.metrics(), run.world().sim().time());
       ++steps;
     }
     log.Close();

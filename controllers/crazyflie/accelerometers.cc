@@ -7,7 +7,9 @@
 namespace pg::cf {
 
 Accelerometers::Accelerometers(int n) : force_(n, {0.0, 0.0, 0.0}) {
-  if (n < 1) throw Error("Accelerometers: need at least one drone, got " + std::to_string(n));
+  if (n < 1)
+    throw Error("Accelerometers: need at least one drone, got " +
+                std::to_string(n));
 }
 
 void Accelerometers::Bind(const mjModel* m) {
@@ -17,7 +19,8 @@ void Accelerometers::Bind(const mjModel* m) {
   for (int i = 0; i < drones(); ++i) {
     const int jnt = RequireId(m, mjOBJ_JOINT, DroneName(i) + "_root", who);
     if (m->jnt_type[jnt] != mjJNT_FREE) {
-      throw Error(who + ": joint '" + DroneName(i) + "_root' is not a free joint");
+      throw Error(who + ": joint '" + DroneName(i) +
+                  "_root' is not a free joint");
     }
     body_.push_back(RequireId(m, mjOBJ_BODY, DroneName(i), who));
     dof_.push_back(m->jnt_dofadr[jnt]);

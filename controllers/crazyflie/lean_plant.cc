@@ -23,7 +23,8 @@ void LeanPlant::Configure(FirmwareConfig& fc) const {
   fc.accelerometers = accelerometers_;
 }
 
-void LeanPlant::AddAero(Simulation& sim, std::shared_ptr<RotorForceModel> model) const {
+void LeanPlant::AddAero(Simulation& sim,
+                        std::shared_ptr<RotorForceModel> model) const {
   model->ReadThrustFrom(rotors_);
   sim.AddForceModel(std::move(model));
 }

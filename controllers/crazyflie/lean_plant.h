@@ -33,7 +33,9 @@ class LeanPlant {
   // an aerodynamic model reading the rotors' thrust, attached to the sim
   void AddAero(Simulation& sim, std::shared_ptr<RotorForceModel> model) const;
   const std::shared_ptr<Rotors>& rotors() const { return rotors_; }
-  const std::shared_ptr<Accelerometers>& accelerometers() const { return accelerometers_; }
+  const std::shared_ptr<Accelerometers>& accelerometers() const {
+    return accelerometers_;
+  }
 
  private:
   std::shared_ptr<Rotors> rotors_;

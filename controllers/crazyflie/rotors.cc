@@ -11,8 +11,13 @@
 namespace pg::cf {
 
 Rotors::Rotors(int n, double tau)
-    : n_(n), tau_(tau), fmax_(MaxMotorThrust()), command_(4 * n, 0.0), thrust_(4 * n, 0.0) {
-  if (n < 1) throw Error("Rotors: need at least one drone, got " + std::to_string(n));
+    : n_(n),
+      tau_(tau),
+      fmax_(MaxMotorThrust()),
+      command_(4 * n, 0.0),
+      thrust_(4 * n, 0.0) {
+  if (n < 1)
+    throw Error("Rotors: need at least one drone, got " + std::to_string(n));
   // a lag-free motor would need the force after the controllers ran; the
   // actuator model (motor_tau = 0) does that
   if (!(tau > 0.0)) throw Error("Rotors: motor time constant must be positive");
@@ -30,15 +35,16 @@ void Rotors::Bind(const mjModel* m) {
     }
     const int jnt = RequireId(m, mjOBJ_JOINT, DroneName(i) + "_root", who);
     if (m->jnt_type[jnt] != mjJNT_FREE) {
-      throw Error(who + ": joint '" + DroneName(i) + "_root' is not a free joint");
+      throw Error(who + ": joint '" + DroneName(i) +
+                  "_root' is not a free joint");
     }
     dr.body = RequireId(m, mjOBJ_BODY, DroneName(i), who);
     dr.dof = m->jnt_dofadr[jnt];
     for (int k = 0; k < 4; ++k) {
       const int site = RequireId(m, mjOBJ_SITE, MotorName(i, k + 1), who);
       if (m->site_bodyid[site] != dr.body) {
-        throw Error(who + ": site '" + MotorName(i, k + 1) + "' is not on body '" +
-                    DroneName(i) + "'");
+        throw Error(who + ": site '" + MotorName(i, k + 1) +
+                    "' is not on body '" + DroneName(i) + "'");
       }
       // offsets from the body origin, which is the joint's reference point
       dr.x[k] = m->site_pos[3 * site];

@@ -105,9 +105,9 @@ void HuntLog::SavePlots(
     persp.series.push_back({Name(i, n_), x_[i], y_[i], z_[i]});
     err.series.push_back({Name(i, n_), t_, err_[i]});
   }
-  top.series.push_back({"target", x_[n_], y_[n_], "lines", 2});
-  side.series.push_back({"target", x_[n_], z_[n_], "lines", 2});
-  persp.series.push_back({"target", x_[n_], y_[n_], z_[n_], "lines", 2});
+  top.series.push_back({"target", x_[n_], y_[n_], "lines", 2, "black"});
+  side.series.push_back({"target", x_[n_], z_[n_], "lines", 2, "black"});
+  persp.series.push_back({"target", x_[n_], y_[n_], z_[n_], "lines", 2, "black"});
   // final vertices as points
   const std::vector<Vec> v =
       world.script().planner().Vertices(world.Position(n_));

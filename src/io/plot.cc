@@ -77,9 +77,11 @@ std::string DataFile(const std::string& data_dir, int figure, size_t series) {
 // one `"file" using ... with ...` term of a plot or splot command
 void WriteTerm(std::ostream& script, const std::string& file,
                const char* using_cols, const std::string& style, int dash,
-               const std::string& label) {
+               const std::string& color, const std::string& label) {
   script << "\"" << file << "\" using " << using_cols << " with " << style
-         << " lw 2 dt " << dash << " title \"" << Escape(label) << "\"";
+         << " lw 2 dt " << dash;
+  if (!color.empty()) script << " lc rgb \"" << Escape(color) << "\"";
+  script << " title \"" << Escape(label) << "\"";
 }
 
 void WriteFigure(std::ostream& script, const PlotFigure& f,
@@ -110,7 +112,7 @@ void WriteFigure(std::ostream& script, const PlotFigure& f,
     const std::string file = DataFile(data_dir, index, i);
     WriteData(file, {&s.x, &s.y});
     script << (j ? ", " : "");
-    WriteTerm(script, file, "1:2", s.style, s.dash, s.label);
+    WriteTerm(script, file, "1:2", s.style, s.dash, s.color, s.label);
   }
   script << "\n";
 }
@@ -146,7 +148,7 @@ void WriteFigure3(std::ostream& script, const PlotFigure3& f,
     const std::string file = DataFile(data_dir, 0, i);
     WriteData(file, {&s.x, &s.y, &s.z});
     script << (j ? ", " : "");
-    WriteTerm(script, file, "1:2:3", s.style, s.dash, s.label);
+    WriteTerm(script, file, "1:2:3", s.style, s.dash, s.color, s.label);
   }
   script << "\n";
 }

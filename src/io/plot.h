@@ -21,6 +21,8 @@ struct PlotSeries {
   std::string style = "lines";
   // optional gnuplot dash type (1 = solid, 2 = dashed, ...)
   int dash = 1;
+  // optional colour ("black", "#c00000"); empty: gnuplot's next colour
+  std::string color = "";
 };
 
 struct PlotFigure {
@@ -55,6 +57,8 @@ struct PlotSeries3 {
   std::string style = "lines";
   // optional gnuplot dash type (1 = solid, 2 = dashed, ...)
   int dash = 1;
+  // optional colour ("black", "#c00000"); empty: gnuplot's next colour
+  std::string color = "";
 };
 
 // A 3D perspective view (gnuplot splot). The x-y plane is drawn at the

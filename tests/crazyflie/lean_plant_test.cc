@@ -2,6 +2,8 @@
 // accelerometers off and explicit_contacts on, plus cf::Rotors and
 // cf::Accelerometers) against the full one: the same forces, motor lag,
 // accelerometer readings and contacts, and the same closed-loop flight.
+#include "controllers/crazyflie/lean_plant.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -13,7 +15,6 @@
 #include "controllers/crazyflie/accelerometers.h"
 #include "controllers/crazyflie/crazyflie_mjcf.h"
 #include "controllers/crazyflie/firmware.h"
-#include "controllers/crazyflie/lean_plant.h"
 #include "controllers/crazyflie/params.h"
 #include "controllers/crazyflie/rotors.h"
 #include "src/sim/error.h"
@@ -33,9 +34,10 @@ SwarmConfig Lean(SwarmConfig sc) {
 // a tilted, spinning, moving drone 1 m up, the same in both models
 void SetState(const mjModel* m, mjData* d) {
   const double q[4] = {0.96, 0.2, -0.15, 0.1};
-  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  const double n =
+      std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   const double s[13] = {0.1, -0.2, 1.0, q[0] / n, q[1] / n, q[2] / n, q[3] / n,
-                        0.3, -0.1, 0.2, 1.5, -0.7, 2.0};
+                        0.3, -0.1, 0.2, 1.5,      -0.7,     2.0};
   for (int k = 0; k < 7; ++k) d->qpos[k] = s[k];
   for (int k = 0; k < 6; ++k) d->qvel[k] = s[7 + k];
   (void)m;
@@ -62,7 +64,8 @@ TEST(Rotors, ForcesEqualTheMotorActuators) {
   rotors.Apply(lean.get(), dl.get(), q.data());
   // forces ~0.3 N and torques ~1e-3 N m from two orders of the same sums:
   // rounding only (1e-16 relative)
-  for (int k = 0; k < 6; ++k) EXPECT_NEAR(q[k], df->qfrc_actuator[k], 1e-15) << "dof " << k;
+  for (int k = 0; k < 6; ++k)
+    EXPECT_NEAR(q[k], df->qfrc_actuator[k], 1e-15) << "dof " << k;
   EXPECT_GT(std::abs(q[3]), 1e-4);  // the roll torque is not trivially zero
 }
 
@@ -85,7 +88,8 @@ TEST(Rotors, LagIsTheFilterActuatorsBitForBit) {
     mj_step(full.get(), df.get());
     rotors.Advance(lean.get(), dl.get());
   }
-  for (int k = 0; k < 4; ++k) EXPECT_EQ(rotors.Thrust(0, k), df->act[k]) << "motor " << k;
+  for (int k = 0; k < 4; ++k)
+    EXPECT_EQ(rotors.Thrust(0, k), df->act[k]) << "motor " << k;
   EXPECT_GT(rotors.Thrust(0, 0), 0.08);  // well into the lag
 }
 
@@ -116,7 +120,8 @@ TEST(Accelerometers, ReadWhatTheSensorReads) {
   const int adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, "cf0_acc")];
   double worst = 0.0, largest = 0.0;
   for (int step = 0; step < 300; ++step) {
-    for (int k = 0; k < 4; ++k) d->ctrl[k] = 0.066 + 0.01 * std::sin(0.05 * step + k);
+    for (int k = 0; k < 4; ++k)
+      d->ctrl[k] = 0.066 + 0.01 * std::sin(0.05 * step + k);
     sim.Step();
     for (int r = 0; r < 3; ++r) {
       const double a = acc->SpecificForce(0)[r], s = d->sensordata[adr + r];
@@ -146,8 +151,8 @@ TEST(Accelerometers, FirmwareNeedsOneOrTheSensor) {
 TEST(ExplicitContacts, SameContactsAsTheBroadphase) {
   // drone 0 pressed into the floor, drones 1 and 2 overlapping in the air
   SwarmConfig sc;
-  sc.drones = {DroneSpec{{0.0, 0.0, kRestHeight - 0.002}}, DroneSpec{{1.0, 0.0, 1.0}},
-               DroneSpec{{1.095, 0.01, 1.005}}};
+  sc.drones = {DroneSpec{{0.0, 0.0, kRestHeight - 0.002}},
+               DroneSpec{{1.0, 0.0, 1.0}}, DroneSpec{{1.095, 0.01, 1.005}}};
   SwarmConfig pairs = sc;
   pairs.explicit_contacts = true;
   ModelPtr md = LoadModelString(CrazyflieMjcf(sc), "dynamic");
@@ -159,10 +164,13 @@ TEST(ExplicitContacts, SameContactsAsTheBroadphase) {
   EXPECT_EQ(dp->ncon, dd->ncon);
   for (int i = 0; i < std::min(dd->ncon, dp->ncon); ++i) {
     EXPECT_EQ(dp->contact[i].dim, dd->contact[i].dim);
-    for (int k = 0; k < 5; ++k) EXPECT_EQ(dp->contact[i].friction[k], dd->contact[i].friction[k]);
-    for (int k = 0; k < mjNREF; ++k) EXPECT_EQ(dp->contact[i].solref[k], dd->contact[i].solref[k]);
+    for (int k = 0; k < 5; ++k)
+      EXPECT_EQ(dp->contact[i].friction[k], dd->contact[i].friction[k]);
+    for (int k = 0; k < mjNREF; ++k)
+      EXPECT_EQ(dp->contact[i].solref[k], dd->contact[i].solref[k]);
   }
-  for (int k = 0; k < md->nv; ++k) EXPECT_NEAR(dp->qacc[k], dd->qacc[k], 1e-9) << "dof " << k;
+  for (int k = 0; k < md->nv; ++k)
+    EXPECT_NEAR(dp->qacc[k], dd->qacc[k], 1e-9) << "dof " << k;
 }
 
 // Two drones: take off to 1 m, then drone 0 flies a 0.5 m step with a yaw
@@ -215,8 +223,10 @@ TEST(LeanPlant, FliesTheSameAsTheFullPlant) {
   const std::vector<double> lean = Fly(Lean(sc), true, 6.0);
   ASSERT_EQ(full.size(), lean.size());
   double worst = 0.0;
-  for (size_t k = 0; k < full.size(); ++k) worst = std::max(worst, std::abs(full[k] - lean[k]));
-  std::printf("lean vs full plant after 6 s of flight: max |dqpos| %.3g\n", worst);
+  for (size_t k = 0; k < full.size(); ++k)
+    worst = std::max(worst, std::abs(full[k] - lean[k]));
+  std::printf("lean vs full plant after 6 s of flight: max |dqpos| %.3g\n",
+              worst);
   // the step was flown (not a trivially equal rest state); z still carries
   // the climb's integrator wind-up (hover_test.cc)
   EXPECT_NEAR(full[0], 0.5, 0.05);

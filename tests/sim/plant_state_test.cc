@@ -51,7 +51,8 @@ class PlantStateTest : public ::testing::TestWithParam<Case> {};
 TEST_P(PlantStateTest, AdvancedOncePerStepAfterIt) {
   SimulationOptions opt;
   opt.mode = GetParam().mode;
-  Simulation sim(LoadModelString(test::SliderXml(GetParam().integrator), "slider"), opt);
+  Simulation sim(
+      LoadModelString(test::SliderXml(GetParam().integrator), "slider"), opt);
   auto state = std::make_shared<RecordingState>();
   sim.AddController(std::make_shared<Push>());
   sim.AddPlantState(state);
@@ -71,11 +72,13 @@ TEST_P(PlantStateTest, AdvancedOncePerStepAfterIt) {
   EXPECT_TRUE(state->times.empty());
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    IntegratorsAndModes, PlantStateTest,
-    ::testing::Values(Case{"Euler", StepMode::kCallbacks}, Case{"RK4", StepMode::kCallbacks},
-                      Case{"implicit", StepMode::kCallbacks}, Case{"Euler", StepMode::kPlain},
-                      Case{"RK4", StepMode::kPlain}));
+INSTANTIATE_TEST_SUITE_P(IntegratorsAndModes, PlantStateTest,
+                         ::testing::Values(Case{"Euler", StepMode::kCallbacks},
+                                           Case{"RK4", StepMode::kCallbacks},
+                                           Case{"implicit",
+                                                StepMode::kCallbacks},
+                                           Case{"Euler", StepMode::kPlain},
+                                           Case{"RK4", StepMode::kPlain}));
 
 TEST(PlantStateTest, AddingAfterStartIsRejected) {
   Simulation sim(LoadModelString(test::SliderXml(), "slider"));
