@@ -86,7 +86,8 @@ void BM_FirmwareHover(benchmark::State& state) {
   HoverActuators(m.get(), sim.data());
   sim.Start();
   for (int i = 0; i < n; ++i) {
-    fw[i]->commander().send_position_setpoint(0.5 * (i % 8), 0.5 * (i / 8), 1.0, 0);
+    fw[i]->commander().send_position_setpoint(0.5 * (i % 8), 0.5 * (i / 8), 1.0,
+                                              0);
   }
   for (auto _ : state) sim.Step();
   state.SetItemsProcessed(state.iterations());
@@ -112,15 +113,14 @@ void BM_LeanFirmwareHover(benchmark::State& state) {
   const double hover = cf::kMass * cf::kGravity / 4;
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < 4; ++k) plant.rotors()->SetThrust(i, k, hover);
-    fw[i]->commander().send_position_setpoint(0.5 * (i % 8), 0.5 * (i / 8), 1.0, 0);
+    fw[i]->commander().send_position_setpoint(0.5 * (i % 8), 0.5 * (i / 8), 1.0,
+                                              0);
   }
   for (auto _ : state) sim.Step();
   state.SetItemsProcessed(state.iterations());
 }
 
-BENCHMARK(BM_BareHover)
-    ->ArgsProduct({{1, 4, 16, 64}, {0, 1}})
-    ->MinTime(1.0);
+BENCHMARK(BM_BareHover)->ArgsProduct({{1, 4, 16, 64}, {0, 1}})->MinTime(1.0);
 BENCHMARK(BM_FirmwareHover)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->MinTime(1.0);
 BENCHMARK(BM_LeanFirmwareHover)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->MinTime(1.0);
 

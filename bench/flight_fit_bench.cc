@@ -23,11 +23,13 @@ std::vector<BallObservation> Observations(double t_end) {
   std::vector<BallObservation> obs;
   for (int k = 0; k / 165.0 <= t_end; ++k) {
     const double t = k / 165.0;
-    while (s.t < t - 1e-12) s = BallFlightStep(m, s, std::min(0.00025, t - s.t));
+    while (s.t < t - 1e-12)
+      s = BallFlightStep(m, s, std::min(0.00025, t - s.t));
     BallObservation b;
     b.t = t;
     b.sigma = {5e-4, 5e-3, 5e-4};
-    for (int i = 0; i < 3; ++i) b.pos[i] = s.pos[i] + b.sigma[i] * rng.Gaussian();
+    for (int i = 0; i < 3; ++i)
+      b.pos[i] = s.pos[i] + b.sigma[i] * rng.Gaussian();
     obs.push_back(b);
   }
   return obs;
@@ -79,7 +81,8 @@ int main(int argc, char** argv) {
   for (const char* n : {"BM_FitColdPredict/300", "BM_FitColdPredict/700",
                         "BM_FitWarmPredict/300", "BM_FitWarmPredict/700"}) {
     const double r = reporter.Rate(n);
-    std::printf("%-24s %.3f ms per prediction (goal < 5 ms)\n", n, r > 0 ? 1e3 / r : 0.0);
+    std::printf("%-24s %.3f ms per prediction (goal < 5 ms)\n", n,
+                r > 0 ? 1e3 / r : 0.0);
   }
   reporter.PrintRatio("BM_FitWarmPredict/700", "BM_SeedPredict/700");
   benchmark::Shutdown();

@@ -19,11 +19,13 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(runs);
     for (const auto& r : runs) {
       // keep the median aggregate when repetitions are used
-      if (r.run_type == Run::RT_Aggregate && r.aggregate_name != "median") continue;
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name != "median")
+        continue;
       auto it = r.counters.find("items_per_second");
       if (it == r.counters.end()) continue;
       const auto& n = r.run_name;
-      rates[n.function_name + (n.args.empty() ? "" : "/" + n.args)] = it->second;
+      rates[n.function_name + (n.args.empty() ? "" : "/" + n.args)] =
+          it->second;
     }
   }
   // rate of a benchmark by name ("BM_Bare/4"), 0 if missing

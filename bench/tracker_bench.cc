@@ -2,10 +2,10 @@
 // one thread: whole-frame acquisition and the dynamic window, each against
 // bare cvtColor + inRange + moments on the same pixels in the same run.
 #include <benchmark/benchmark.h>
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include <cstdio>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "bench/ratio_reporter.h"

@@ -3,13 +3,13 @@
 //                                with shadows, same run, alternating blocks
 //   bench_video memory [frames]  resident memory over a long 1920x1200
 //                                recording (the frame queue is bounded)
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
 #include <vector>
-#include <algorithm>
 
 #include "src/render/recorder.h"
 #include "src/sim/free_body.h"
@@ -70,7 +70,8 @@ int Speed(int frames) {
     double t0 = Now();
     for (int i = 0; i < frames; ++i) {
       scene.Advance();
-      cv::Mat f = renderer.Render(scene.model.get(), scene.sim.data(), view, w, h);
+      cv::Mat f =
+          renderer.Render(scene.model.get(), scene.sim.data(), view, w, h);
       (void)f;
     }
     render_fps.push_back(frames / (Now() - t0));
@@ -81,7 +82,8 @@ int Speed(int frames) {
       VideoEncoder enc(path, 30, w, h);
       for (int i = 0; i < frames; ++i) {
         scene.Advance();
-        enc.Push(renderer.Render(scene.model.get(), scene.sim.data(), view, w, h));
+        enc.Push(
+            renderer.Render(scene.model.get(), scene.sim.data(), view, w, h));
       }
       enc.Close();
       waits += enc.producer_waits();
@@ -93,8 +95,10 @@ int Speed(int frames) {
   std::sort(video_fps.begin(), video_fps.end());
   const double r = render_fps[1], v = video_fps[1];
   std::printf("renderer: %s\n", renderer.gl().renderer().c_str());
-  std::printf("render only      %.1f fps (median of 3 x %d frames)\n", r, frames);
-  std::printf("render + encode  %.1f fps (median of 3 x %d frames)\n", v, frames);
+  std::printf("render only      %.1f fps (median of 3 x %d frames)\n", r,
+              frames);
+  std::printf("render + encode  %.1f fps (median of 3 x %d frames)\n", v,
+              frames);
   std::printf("ratio video/render-only = %.3f; encoder queue full %lld times\n",
               v / r, static_cast<long long>(waits));
   return 0;
@@ -123,10 +127,11 @@ int Memory(int frames) {
   }
   rec.Close();
   const double elapsed = Now() - t0;
-  std::printf("frames %lld in %.1f s (%.1f calls/s); rss at call %d %.1f MiB, "
-              "peak %.1f MiB, growth after it %.1f MiB\n",
-              static_cast<long long>(rec.frames()), elapsed, frames / elapsed,
-              frames / 5, first, peak, peak - first);
+  std::printf(
+      "frames %lld in %.1f s (%.1f calls/s); rss at call %d %.1f MiB, "
+      "peak %.1f MiB, growth after it %.1f MiB\n",
+      static_cast<long long>(rec.frames()), elapsed, frames / elapsed,
+      frames / 5, first, peak, peak - first);
   std::remove(path.c_str());
   return 0;
 }
@@ -136,7 +141,8 @@ int Memory(int frames) {
 
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "speed";
-  const int frames = argc > 2 ? std::atoi(argv[2]) : (mode == "speed" ? 150 : 1500);
+  const int frames =
+      argc > 2 ? std::atoi(argv[2]) : (mode == "speed" ? 150 : 1500);
   if (mode == "speed") return pg::Speed(frames);
   if (mode == "memory") return pg::Memory(frames);
   std::fprintf(stderr, "usage: bench_video speed|memory [frames]\n");

@@ -6,10 +6,9 @@
 // flight (where the ball crosses x = 1.37 m), seed estimator against ours.
 // "ours, C_D learned" first fits C_D on an earlier, different throw and
 // uses it as a prior (sigma from that fit's covariance).
-#include <opencv2/core.hpp>
-
 #include <algorithm>
 #include <cstdio>
+#include <opencv2/core.hpp>
 #include <string>
 
 #include "cameras/calibration.h"
@@ -21,15 +20,17 @@ namespace {
 constexpr int kW = 1920, kH = 1200;
 
 void Print(const std::string& name, const EvalResult& r) {
-  std::printf("%-34s frames %3d  detection %.2f%%  false %d  px rms %.3f max %.3f"
-              "  mm rms %.2f max %.2f  track %.2f ms/frame\n",
-              name.c_str(), r.frames, 100 * r.detection_rate, r.false_detections,
-              r.px_rms, r.px_max, r.mm_rms, r.mm_max, r.track_ms);
+  std::printf(
+      "%-34s frames %3d  detection %.2f%%  false %d  px rms %.3f max %.3f"
+      "  mm rms %.2f max %.2f  track %.2f ms/frame\n",
+      name.c_str(), r.frames, 100 * r.detection_rate, r.false_detections,
+      r.px_rms, r.px_max, r.mm_rms, r.mm_max, r.track_ms);
   for (const auto& p : r.predictions) {
-    std::printf("    at %.3f s (%3d det): seed %7.1f mm   ours %6.1f mm (sigma %5.1f)"
-                "  fit %.2f ms\n",
-                p.at, p.detections, p.seed_error_mm, p.ours_error_mm, p.ours_sigma_mm,
-                p.fit_ms);
+    std::printf(
+        "    at %.3f s (%3d det): seed %7.1f mm   ours %6.1f mm (sigma %5.1f)"
+        "  fit %.2f ms\n",
+        p.at, p.detections, p.seed_error_mm, p.ours_error_mm, p.ours_sigma_mm,
+        p.fit_ms);
   }
 }
 
@@ -46,14 +47,16 @@ int main() {
     CalibrationOptions co;
     co.width = kW;
     co.height = kH;
-    const CalibrationResult c = CalibrateCamera(
-        PlacementFromModel(scene.model(), scene.data(), name), Chessboard(), co);
-    std::printf("calibration %-5s views %d rms %.3f px  fx %.3f fy %.3f (true %.3f)"
-                "  focal error %.4f%%  principal %.3f px  rotation %.4f deg"
-                "  position %.2f mm\n",
-                name, c.views_used, c.rms_px, c.camera.K(0, 0), c.camera.K(1, 1),
-                c.ground_truth.K(0, 0), 100 * c.focal_error, c.principal_error_px,
-                c.rotation_error_deg, 1000 * c.position_error_m);
+    const CalibrationResult c =
+        CalibrateCamera(PlacementFromModel(scene.model(), scene.data(), name),
+                        Chessboard(), co);
+    std::printf(
+        "calibration %-5s views %d rms %.3f px  fx %.3f fy %.3f (true %.3f)"
+        "  focal error %.4f%%  principal %.3f px  rotation %.4f deg"
+        "  position %.2f mm\n",
+        name, c.views_used, c.rms_px, c.camera.K(0, 0), c.camera.K(1, 1),
+        c.ground_truth.K(0, 0), 100 * c.focal_error, c.principal_error_px,
+        c.rotation_error_deg, 1000 * c.position_error_m);
     cams.push_back(c.camera);
   }
 
@@ -77,8 +80,11 @@ int main() {
     const FlightFitResult f = FitFlight(obs, vp.options().fit);
     cd_learned = f.drag_coefficient;
     cd_sigma = std::max(f.Stddev(6), 0.002);
-    std::printf("C_D learned on an earlier throw (%d frames, %zu detections): %.4f +- %.4f"
-                " (true 0.45)\n", r.frames, obs.size(), cd_learned, cd_sigma);
+    std::printf(
+        "C_D learned on an earlier throw (%d frames, %zu detections): %.4f +- "
+        "%.4f"
+        " (true 0.45)\n",
+        r.frames, obs.size(), cd_learned, cd_sigma);
   }
   PipelineOptions learned;
   learned.fit.model.aero.drag_coefficient = cd_learned;

@@ -1,11 +1,10 @@
 #include "cameras/ball_tracker.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <opencv2/imgproc.hpp>
 
 namespace pg {
 namespace {
@@ -157,10 +156,12 @@ TrackResult BallTracker::Track(const cv::Mat& bgr, double t) {
     const int h = static_cast<int>(std::ceil(half));
     r.searched = cv::Rect(static_cast<int>(std::lround(pred->x)) - h,
                           static_cast<int>(std::lround(pred->y)) - h, 2 * h + 1,
-                          2 * h + 1) & image;
+                          2 * h + 1) &
+                 image;
     r.windowed = true;
     const double gate = o_.gate_sigmas * sigma + last_radius_px_;
-    if (r.searched.area() > 0) hit = Search(bgr, r.searched, pred, gate, last_area_px_);
+    if (r.searched.area() > 0)
+      hit = Search(bgr, r.searched, pred, gate, last_area_px_);
   } else {
     // whole frame: acquisition or re-acquisition
     r.searched = image;

@@ -16,9 +16,8 @@
 #ifndef PG_CAMERAS_BALL_TRACKER_H_
 #define PG_CAMERAS_BALL_TRACKER_H_
 
-#include <opencv2/core.hpp>
-
 #include <deque>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
 
@@ -56,9 +55,9 @@ enum class TrackState { kSearching, kTracking, kLost };
 
 struct TrackResult {
   bool found = false;
-  Blob blob;                    // full-image coordinates
-  cv::Rect searched;            // the part of the image that was searched
-  bool windowed = false;        // searched a window (not the whole frame)
+  Blob blob;              // full-image coordinates
+  cv::Rect searched;      // the part of the image that was searched
+  bool windowed = false;  // searched a window (not the whole frame)
   TrackState state = TrackState::kSearching;  // after this frame
   cv::Point2d predicted{NAN, NAN};  // px, where the window was centred
   double predicted_sigma = NAN;     // px

@@ -1,12 +1,11 @@
 #include "cameras/calibration.h"
 
-#include <opencv2/calib3d.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "src/render/renderer.h"
@@ -74,7 +73,8 @@ CameraPlacement PlacementFromModel(const mjModel* m, const mjData* d,
   CameraPlacement p;
   const mjtNum* x = d->cam_xmat + 9 * id;
   p.axes = cv::Matx33d(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]);
-  p.pos = {d->cam_xpos[3 * id], d->cam_xpos[3 * id + 1], d->cam_xpos[3 * id + 2]};
+  p.pos = {d->cam_xpos[3 * id], d->cam_xpos[3 * id + 1],
+           d->cam_xpos[3 * id + 2]};
   p.fovy_deg = m->cam_fovy[id];
   return p;
 }
@@ -90,14 +90,17 @@ std::string ChessboardSceneXml(const Chessboard& board,
     << " specular=\"0 0 0\"/>\n"
     << "  </visual>\n"
     << "  <asset>\n"
-    << "    <material name=\"white\" rgba=\"1 1 1 1\" specular=\"0\" shininess=\"0\"/>\n"
-    << "    <material name=\"black\" rgba=\"0.02 0.02 0.02 1\" specular=\"0\" shininess=\"0\"/>\n"
+    << "    <material name=\"white\" rgba=\"1 1 1 1\" specular=\"0\" "
+       "shininess=\"0\"/>\n"
+    << "    <material name=\"black\" rgba=\"0.02 0.02 0.02 1\" specular=\"0\" "
+       "shininess=\"0\"/>\n"
     << "  </asset>\n"
     << "  <worldbody>\n"
     << "    <body name=\"board\" mocap=\"true\">\n";
   // white plate 0.2 mm below the black squares, a margin of one square
   const double cx = 0.5 * (board.cols - 1) * s, cy = 0.5 * (board.rows - 1) * s;
-  x << "      <geom type=\"box\" material=\"white\" contype=\"0\" conaffinity=\"0\" pos=\""
+  x << "      <geom type=\"box\" material=\"white\" contype=\"0\" "
+       "conaffinity=\"0\" pos=\""
     << Num(cx) << " " << Num(cy) << " -0.0022\" size=\""
     << Num(0.5 * (board.cols + 1) * s + s) << " "
     << Num(0.5 * (board.rows + 1) * s + s) << " 0.002\"/>\n";
@@ -106,9 +109,11 @@ std::string ChessboardSceneXml(const Chessboard& board,
   for (int b = 0; b <= board.rows; ++b) {
     for (int a = 0; a <= board.cols; ++a) {
       if ((a + b) % 2 != 0) continue;
-      x << "      <geom type=\"box\" material=\"black\" contype=\"0\" conaffinity=\"0\" pos=\""
-        << Num((a - 0.5) * s) << " " << Num((b - 0.5) * s) << " -0.0001\" size=\""
-        << Num(0.5 * s) << " " << Num(0.5 * s) << " 0.0001\"/>\n";
+      x << "      <geom type=\"box\" material=\"black\" contype=\"0\" "
+           "conaffinity=\"0\" pos=\""
+        << Num((a - 0.5) * s) << " " << Num((b - 0.5) * s)
+        << " -0.0001\" size=\"" << Num(0.5 * s) << " " << Num(0.5 * s)
+        << " 0.0001\"/>\n";
     }
   }
   x << "    </body>\n";
@@ -127,7 +132,8 @@ std::vector<Pose> CalibrationBoardPoses(const Chessboard& board,
                                         double distance, int count,
                                         double max_tilt_deg) {
   const double s = board.square;
-  const cv::Vec3d centre(0.5 * (board.cols - 1) * s, 0.5 * (board.rows - 1) * s, 0);
+  const cv::Vec3d centre(0.5 * (board.cols - 1) * s, 0.5 * (board.rows - 1) * s,
+                         0);
   // board x right, y up in the image, printed face towards the camera
   const cv::Matx33d base(1, 0, 0, 0, -1, 0, 0, 0, -1);
   const cv::Matx33d world_from_cv = placement.axes * kCvFromMj;
@@ -137,7 +143,8 @@ std::vector<Pose> CalibrationBoardPoses(const Chessboard& board,
     double ax = 0, ay = 0, ox = 0, oy = 0, dz = distance;
     if (k > 0) {
       // tilts around both axes on a circle, small offsets, +-15% depth
-      const double phi = 2 * std::numbers::pi * (k - 1) / std::max(count - 1, 1);
+      const double phi =
+          2 * std::numbers::pi * (k - 1) / std::max(count - 1, 1);
       const double tilt = max_tilt_deg * kDeg * (k % 2 == 0 ? 1.0 : 0.6);
       ax = tilt * std::sin(phi);
       ay = tilt * std::cos(phi);
@@ -155,23 +162,24 @@ std::vector<Pose> CalibrationBoardPoses(const Chessboard& board,
   return poses;
 }
 
-std::optional<std::vector<cv::Point2f>> FindChessboard(const cv::Mat& bgr,
-                                                       const Chessboard& board) {
+std::optional<std::vector<cv::Point2f>> FindChessboard(
+    const cv::Mat& bgr, const Chessboard& board) {
   cv::Mat grey;
   cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
   std::vector<cv::Point2f> c;
-  if (!cv::findChessboardCorners(grey, board.PatternSize(), c,
-                                 cv::CALIB_CB_ADAPTIVE_THRESH |
-                                     cv::CALIB_CB_NORMALIZE_IMAGE)) {
+  if (!cv::findChessboardCorners(
+          grey, board.PatternSize(), c,
+          cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
     return std::nullopt;
   }
   const int n = board.cols;
   // window about 40% of a square, within 3..11 px half-size
   const double step = cv::norm(c[1] - c[0]);
   const int win = std::clamp(static_cast<int>(0.4 * step), 3, 11);
-  cv::cornerSubPix(grey, c, cv::Size(win, win), cv::Size(-1, -1),
-                   cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT,
-                                    100, 1e-4));
+  cv::cornerSubPix(
+      grey, c, cv::Size(win, win), cv::Size(-1, -1),
+      cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 100,
+                       1e-4));
   // a front view has x right and y up: a mirrored order has the other sign
   const cv::Point2f ex = c[1] - c[0], ey = c[n] - c[0];
   if (ex.x * ey.y - ex.y * ey.x > 0) {
@@ -181,12 +189,15 @@ std::optional<std::vector<cv::Point2f>> FindChessboard(const cv::Mat& bgr,
   }
   // the square outside corner 0 is black; else the order is rotated by 180
   auto sample = [&](cv::Point2f p) {
-    const int u = std::clamp(static_cast<int>(std::lround(p.x)), 0, grey.cols - 1);
-    const int v = std::clamp(static_cast<int>(std::lround(p.y)), 0, grey.rows - 1);
+    const int u =
+        std::clamp(static_cast<int>(std::lround(p.x)), 0, grey.cols - 1);
+    const int v =
+        std::clamp(static_cast<int>(std::lround(p.y)), 0, grey.rows - 1);
     return static_cast<int>(grey.at<uchar>(v, u));
   };
   const cv::Point2f dx = c[1] - c[0], dy = c[n] - c[0];
-  if (sample(c[0] - 0.5f * dx - 0.5f * dy) > sample(c[0] + 0.5f * dx - 0.5f * dy)) {
+  if (sample(c[0] - 0.5f * dx - 0.5f * dy) >
+      sample(c[0] + 0.5f * dx - 0.5f * dy)) {
     std::reverse(c.begin(), c.end());
   }
   return c;
@@ -197,12 +208,14 @@ PinholeCamera CameraFromBoardView(const cv::Matx33d& K, int width, int height,
                                   const Pose& world_from_board,
                                   const std::vector<cv::Point2f>& corners) {
   cv::Mat rvec, tvec;
-  cv::solvePnP(board.ObjectPoints(), corners, cv::Mat(K), cv::Mat::zeros(1, 5, CV_64F),
-               rvec, tvec, false, cv::SOLVEPNP_ITERATIVE);
+  cv::solvePnP(board.ObjectPoints(), corners, cv::Mat(K),
+               cv::Mat::zeros(1, 5, CV_64F), rvec, tvec, false,
+               cv::SOLVEPNP_ITERATIVE);
   cv::Mat r_cb_mat;
   cv::Rodrigues(rvec, r_cb_mat);
   const cv::Matx33d r_cb(r_cb_mat);
-  const cv::Vec3d t_cb(tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2));
+  const cv::Vec3d t_cb(tvec.at<double>(0), tvec.at<double>(1),
+                       tvec.at<double>(2));
   // camera from world = camera from board * (world from board)^-1
   PinholeCamera cam;
   cam.K = K;
@@ -216,8 +229,8 @@ PinholeCamera CameraFromBoardView(const cv::Matx33d& K, int width, int height,
 CalibrationResult CalibrateCamera(const CameraPlacement& placement,
                                   const Chessboard& board,
                                   const CalibrationOptions& o) {
-  const ModelPtr model = LoadModelString(ChessboardSceneXml(board, placement),
-                                         "chessboard scene");
+  const ModelPtr model =
+      LoadModelString(ChessboardSceneXml(board, placement), "chessboard scene");
   DataPtr data(mj_makeData(model.get()));
   mj_forward(model.get(), data.get());
   RenderOptions ro;
@@ -232,8 +245,8 @@ CalibrationResult CalibrateCamera(const CameraPlacement& placement,
     const double board_h = (board.rows + 1.5) * board.square;
     distance = board_h / (0.6 * 2 * std::tan(0.5 * placement.fovy_deg * kDeg));
   }
-  const std::vector<Pose> poses =
-      CalibrationBoardPoses(board, placement, distance, o.views, o.max_tilt_deg);
+  const std::vector<Pose> poses = CalibrationBoardPoses(
+      board, placement, distance, o.views, o.max_tilt_deg);
 
   // corners of every view that shows the whole board
   std::vector<std::vector<cv::Point3f>> object;
@@ -241,8 +254,8 @@ CalibrationResult CalibrateCamera(const CameraPlacement& placement,
   std::optional<std::vector<cv::Point2f>> reference;
   for (size_t k = 0; k < poses.size(); ++k) {
     SetBoardPose(model.get(), data.get(), poses[k]);
-    const cv::Mat img = renderer.Render(model.get(), data.get(),
-                                        CameraView::Fixed("cam"), o.width, o.height);
+    const cv::Mat img = renderer.Render(
+        model.get(), data.get(), CameraView::Fixed("cam"), o.width, o.height);
     auto corners = FindChessboard(img, board);
     if (!corners) continue;
     if (k == 0) reference = *corners;
@@ -251,7 +264,8 @@ CalibrationResult CalibrateCamera(const CameraPlacement& placement,
   }
   if (image.size() < 4 || !reference) {
     throw Error("calibration: the board was found in " +
-                std::to_string(image.size()) + " of " + std::to_string(poses.size()) +
+                std::to_string(image.size()) + " of " +
+                std::to_string(poses.size()) +
                 " views (need 4 and the reference view)");
   }
 
@@ -263,20 +277,23 @@ CalibrationResult CalibrateCamera(const CameraPlacement& placement,
       object, image, cv::Size(o.width, o.height), K, r.distortion, rvecs, tvecs,
       cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2 | cv::CALIB_FIX_K3 |
           cv::CALIB_ZERO_TANGENT_DIST,
-      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
+      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100,
+                       1e-12));
   r.views_used = static_cast<int>(image.size());
 
   // the reference board is where the scene put it: that gives the pose
   r.camera = CameraFromBoardView(cv::Matx33d(K), o.width, o.height, board,
                                  poses[0], *reference);
-  r.ground_truth = PinholeFromMujoco(model.get(), data.get(), "cam", o.width, o.height);
+  r.ground_truth =
+      PinholeFromMujoco(model.get(), data.get(), "cam", o.width, o.height);
   const cv::Matx33d& kt = r.ground_truth.K;
   r.focal_error = std::max(std::abs(r.camera.K(0, 0) - kt(0, 0)) / kt(0, 0),
                            std::abs(r.camera.K(1, 1) - kt(1, 1)) / kt(1, 1));
-  r.principal_error_px = std::hypot(r.camera.K(0, 2) - kt(0, 2),
-                                    r.camera.K(1, 2) - kt(1, 2));
+  r.principal_error_px =
+      std::hypot(r.camera.K(0, 2) - kt(0, 2), r.camera.K(1, 2) - kt(1, 2));
   r.rotation_error_deg = RotationAngleDeg(r.camera.R, r.ground_truth.R);
-  r.position_error_m = cv::norm(CameraCentre(r.camera) - CameraCentre(r.ground_truth));
+  r.position_error_m =
+      cv::norm(CameraCentre(r.camera) - CameraCentre(r.ground_truth));
   return r;
 }
 

@@ -13,14 +13,14 @@
 #define PG_CAMERAS_CALIBRATION_H_
 
 #include <mujoco/mujoco.h>
-#include <opencv2/core.hpp>
 
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "src/render/gl_context.h"
 #include "cameras/pinhole.h"
+#include "src/render/gl_context.h"
 
 namespace pg {
 
@@ -76,12 +76,12 @@ std::optional<std::vector<cv::Point2f>> FindChessboard(const cv::Mat& bgr,
                                                        const Chessboard& board);
 
 struct CalibrationOptions {
-  int width = 1920;   // px, rendered view
+  int width = 1920;  // px, rendered view
   int height = 1200;
   int views = 12;
-  double distance = 0;      // m; 0: chosen so the board spans ~60% of the height
+  double distance = 0;  // m; 0: chosen so the board spans ~60% of the height
   double max_tilt_deg = 30;
-  int msaa = 4;             // anti-aliased edges give better sub-pixel corners
+  int msaa = 4;  // anti-aliased edges give better sub-pixel corners
   GlBackend backend = GlBackend::kOsmesa;  // the process's GL backend
 };
 
@@ -91,7 +91,7 @@ struct CalibrationResult {
   cv::Mat distortion;          // zeros (fixed), 1x5
   double rms_px = 0;           // calibrateCamera's reprojection RMS
   int views_used = 0;
-  double focal_error = 0;      // max |f_est - f_true| / f_true over fx, fy
+  double focal_error = 0;         // max |f_est - f_true| / f_true over fx, fy
   double principal_error_px = 0;  // |c_est - c_true|
   double rotation_error_deg = 0;  // extrinsics: angle of R_est R_true^T
   double position_error_m = 0;    // camera centre distance

@@ -1,7 +1,6 @@
 #include "cameras/color_blob.h"
 
 #include <opencv2/imgproc.hpp>
-
 #include <vector>
 
 namespace pg {
@@ -36,7 +35,8 @@ std::optional<Blob> DetectBlob(const cv::Mat& bgr, const HsvRange& range,
   if (mo.m00 <= 0) return std::nullopt;
   Blob b;
   b.area = mo.m00;
-  b.centroid = {roi.x + box.x + mo.m10 / mo.m00, roi.y + box.y + mo.m01 / mo.m00};
+  b.centroid = {roi.x + box.x + mo.m10 / mo.m00,
+                roi.y + box.y + mo.m01 / mo.m00};
   b.box = box + roi.tl();
   return b;
 }

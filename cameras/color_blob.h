@@ -4,7 +4,6 @@
 #define PG_CAMERAS_COLOR_BLOB_H_
 
 #include <opencv2/core.hpp>
-
 #include <optional>
 
 namespace pg {

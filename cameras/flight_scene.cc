@@ -21,7 +21,8 @@ std::string FlightSceneXml(const FlightSceneOptions& o) {
   std::ostringstream x;
   x << R"(<mujoco model="ball_flight_vision">
   <compiler angle="degree" autolimits="true"/>
-  <option timestep=")" << Num(o.timestep)
+  <option timestep=")"
+    << Num(o.timestep)
     << R"(" integrator="RK4" gravity="0 0 -9.81" density="0" viscosity="0"/>
   <visual>
     <quality shadowsize="2048" offsamples="0"/>
@@ -43,13 +44,16 @@ std::string FlightSceneXml(const FlightSceneOptions& o) {
   if (o.distractor) {
     const cv::Vec3d& p = o.distractor_pos;
     const double h = o.distractor_half;
-    x << "    <geom name=\"distractor\" type=\"box\" material=\"decoy\" contype=\"0\""
+    x << "    <geom name=\"distractor\" type=\"box\" material=\"decoy\" "
+         "contype=\"0\""
       << " conaffinity=\"0\" pos=\"" << Num(p[0]) << " " << Num(p[1]) << " "
       << Num(p[2]) << "\" size=\"" << Num(h) << " " << Num(h) << " " << Num(h)
       << "\"/>\n"
-      << "    <geom name=\"stand\" type=\"cylinder\" material=\"stand\" contype=\"0\""
-      << " conaffinity=\"0\" fromto=\"" << Num(p[0]) << " " << Num(p[1]) << " 0 "
-      << Num(p[0]) << " " << Num(p[1]) << " " << Num(p[2] - h) << "\" size=\"0.01\"/>\n";
+      << "    <geom name=\"stand\" type=\"cylinder\" material=\"stand\" "
+         "contype=\"0\""
+      << " conaffinity=\"0\" fromto=\"" << Num(p[0]) << " " << Num(p[1])
+      << " 0 " << Num(p[0]) << " " << Num(p[1]) << " " << Num(p[2] - h)
+      << "\" size=\"0.01\"/>\n";
   }
   x << R"(    <body name="ball" pos="-1.5 0 1.2">
       <freejoint name="ball"/>
@@ -66,7 +70,8 @@ std::string FlightSceneXml(const FlightSceneOptions& o) {
 
 FlightScene::FlightScene(const FlightSceneOptions& options, int max_width,
                          int max_height) {
-  const ModelPtr model = LoadModelString(FlightSceneXml(options), "flight scene");
+  const ModelPtr model =
+      LoadModelString(FlightSceneXml(options), "flight scene");
   sim_ = std::make_unique<Simulation>(model);
   sim_->AddForceModel(std::make_shared<BallAerodynamics>("ball", options.aero));
   sim_->Start();  // binds the force model before the first mj_forward
@@ -99,13 +104,13 @@ cv::Vec3d FlightScene::BallVelocity() const {
 }
 
 cv::Mat FlightScene::Render(const std::string& camera, int width, int height) {
-  return renderer_->Render(sim_->model(), sim_->data(), CameraView::Fixed(camera),
-                           width, height);
+  return renderer_->Render(sim_->model(), sim_->data(),
+                           CameraView::Fixed(camera), width, height);
 }
 
 FlightScene::Exposure FlightScene::RenderExposure(
-    const std::vector<std::string>& cameras, int width, int height, double t_mid,
-    double exposure_s, int subframes) {
+    const std::vector<std::string>& cameras, int width, int height,
+    double t_mid, double exposure_s, int subframes) {
   std::vector<std::vector<cv::Mat>> parts(cameras.size());
   Exposure e;
   const std::vector<double> times = SubframeTimes(t_mid, exposure_s, subframes);

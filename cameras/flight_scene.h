@@ -9,9 +9,8 @@
 #ifndef PG_CAMERAS_FLIGHT_SCENE_H_
 #define PG_CAMERAS_FLIGHT_SCENE_H_
 
-#include <opencv2/core.hpp>
-
 #include <memory>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -34,7 +33,7 @@ struct FlightSceneOptions {
 };
 
 struct Throw {
-  cv::Vec3d start{-1.5, 0.0, 1.2};  // m
+  cv::Vec3d start{-1.5, 0.0, 1.2};      // m
   cv::Vec3d velocity{3.55, 0.0, 3.55};  // m/s (5 m/s at 45 deg)
   cv::Vec3d spin{0.0, -100.0, 0.0};     // rad/s, world; -y: backspin
 };

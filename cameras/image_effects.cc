@@ -16,8 +16,8 @@ ImageRealism RealisticCamera() {
 }
 
 double FrameGain(const ImageRealism& r, double t, Rng& rng) {
-  const double drift =
-      1.0 + r.gain_drift * std::sin(2 * std::numbers::pi * t / r.drift_period_s);
+  const double drift = 1.0 + r.gain_drift * std::sin(2 * std::numbers::pi * t /
+                                                     r.drift_period_s);
   return r.gain * drift * (1.0 + r.gain_jitter * rng.Gaussian());
 }
 
@@ -38,9 +38,11 @@ void AddSensorNoise(cv::Mat& bgr, double sigma, Rng& rng) {
 cv::Mat AverageFrames(const std::vector<cv::Mat>& frames) {
   if (frames.size() == 1) return frames[0].clone();
   cv::Mat sum = cv::Mat::zeros(frames[0].size(), CV_32FC(frames[0].channels()));
-  for (const cv::Mat& f : frames) cv::add(sum, f, sum, cv::noArray(), sum.type());
+  for (const cv::Mat& f : frames)
+    cv::add(sum, f, sum, cv::noArray(), sum.type());
   cv::Mat out;
-  sum.convertTo(out, frames[0].type(), 1.0 / static_cast<double>(frames.size()));
+  sum.convertTo(out, frames[0].type(),
+                1.0 / static_cast<double>(frames.size()));
   return out;
 }
 

@@ -7,7 +7,6 @@
 #define PG_CAMERAS_IMAGE_EFFECTS_H_
 
 #include <opencv2/core.hpp>
-
 #include <vector>
 
 #include "src/sim/random.h"
@@ -15,13 +14,13 @@
 namespace pg {
 
 struct ImageRealism {
-  double noise_sigma = 0;    // DN, Gaussian per pixel and channel
-  double gain = 1.0;         // mean exposure gain
-  double gain_jitter = 0;    // relative standard deviation, frame to frame
-  double gain_drift = 0;     // relative amplitude of a slow lighting change
+  double noise_sigma = 0;       // DN, Gaussian per pixel and channel
+  double gain = 1.0;            // mean exposure gain
+  double gain_jitter = 0;       // relative standard deviation, frame to frame
+  double gain_drift = 0;        // relative amplitude of a slow lighting change
   double drift_period_s = 0.8;  // s, period of that change
-  double exposure_s = 0;     // s, shutter open time (0: no motion blur)
-  int subframes = 1;         // renders averaged over the exposure
+  double exposure_s = 0;        // s, shutter open time (0: no motion blur)
+  int subframes = 1;            // renders averaged over the exposure
 };
 
 // Seed 004's camera with a realistic setting: 3 DN noise, +-5% gain jitter,

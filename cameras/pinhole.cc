@@ -26,8 +26,8 @@ PinholeCamera PinholeFromMujoco(const mjModel* m, const mjData* d,
   cam.width = width;
   cam.height = height;
   const double f = FocalFromFovy(m->cam_fovy[id], height);
-  cam.K = cv::Matx33d(f, 0, 0.5 * (width - 1), 0, f, 0.5 * (height - 1), 0, 0,
-                      1);
+  cam.K =
+      cv::Matx33d(f, 0, 0.5 * (width - 1), 0, f, 0.5 * (height - 1), 0, 0, 1);
   // cam_xmat columns are the camera axes in world; opencv flips y and z
   const mjtNum* x = d->cam_xmat + 9 * id;
   cv::Matx33d world_from_cam(x[0], -x[1], -x[2], x[3], -x[4], -x[5], x[6],

@@ -7,16 +7,16 @@
 #define PG_CAMERAS_PINHOLE_H_
 
 #include <mujoco/mujoco.h>
-#include <opencv2/core.hpp>
 
+#include <opencv2/core.hpp>
 #include <string>
 
 namespace pg {
 
 struct PinholeCamera {
-  cv::Matx33d K;    // intrinsics, px
-  cv::Matx33d R;    // world -> camera rotation
-  cv::Vec3d t;      // world -> camera translation, m
+  cv::Matx33d K;  // intrinsics, px
+  cv::Matx33d R;  // world -> camera rotation
+  cv::Vec3d t;    // world -> camera translation, m
   int width = 0;
   int height = 0;
 

@@ -7,7 +7,8 @@ namespace pg {
 namespace {
 
 double MsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+  return std::chrono::duration<double, std::milli>(
+             std::chrono::steady_clock::now() - t0)
       .count();
 }
 
@@ -49,9 +50,8 @@ EvalResult EvaluateFlight(FlightScene& scene, VisionPipeline& pipeline,
     const double t_mid = k * o.camera.frame_period();
     if (t_mid > r.cross_t) break;
     if (o.stop_after > 0 && t_mid > o.stop_after) break;
-    FlightScene::Exposure e =
-        scene.RenderExposure(o.cameras, w, h, t_mid, o.realism.exposure_s,
-                             o.realism.subframes);
+    FlightScene::Exposure e = scene.RenderExposure(
+        o.cameras, w, h, t_mid, o.realism.exposure_s, o.realism.subframes);
     for (cv::Mat& f : e.frames) {
       ApplyGain(f, FrameGain(o.realism, e.t, rng));
       AddSensorNoise(f, o.realism.noise_sigma, rng);
@@ -84,23 +84,28 @@ EvalResult EvaluateFlight(FlightScene& scene, VisionPipeline& pipeline,
       EvalPrediction p;
       p.at = e.t;
       p.detections = static_cast<int>(pipeline.Observations().size());
-      const BallPrediction seed = pipeline.PredictSeed(target, o.seed_estimator);
+      const BallPrediction seed =
+          pipeline.PredictSeed(target, o.seed_estimator);
       const auto tf = std::chrono::steady_clock::now();
       const BallPrediction ours = pipeline.Predict(target);
       p.fit_ms = MsSince(tf);
       auto err = [&](const BallPrediction& b) {
-        return b.ok ? 1000 * std::hypot(b.pos[0] - r.cross[0], b.pos[1] - r.cross[1],
+        return b.ok ? 1000 * std::hypot(b.pos[0] - r.cross[0],
+                                        b.pos[1] - r.cross[1],
                                         b.pos[2] - r.cross[2])
                     : NAN;
       };
       p.seed_error_mm = err(seed);
       p.ours_error_mm = err(ours);
-      if (ours.ok) p.ours_sigma_mm = 1000 * std::sqrt(ours.cov[0] + ours.cov[4] + ours.cov[8]);
+      if (ours.ok)
+        p.ours_sigma_mm =
+            1000 * std::sqrt(ours.cov[0] + ours.cov[4] + ours.cov[8]);
       r.predictions.push_back(p);
       ++next_prediction;
     }
   }
-  r.detection_rate = r.frames ? static_cast<double>(r.detections) / r.frames : 0;
+  r.detection_rate =
+      r.frames ? static_cast<double>(r.detections) / r.frames : 0;
   r.px_rms = r.detections ? std::sqrt(px2 / r.detections) : NAN;
   r.mm_rms = world_found ? std::sqrt(mm2 / world_found) : NAN;
   r.track_ms /= std::max(r.frames, 1);

@@ -17,13 +17,13 @@
 namespace pg {
 
 struct EvalOptions {
-  CameraSpec camera;       // seed 004: 1920x1200 at 165 fps
-  ImageRealism realism;    // none by default
+  CameraSpec camera;     // seed 004: 1920x1200 at 165 fps
+  ImageRealism realism;  // none by default
   Throw flight;
-  double plane_x = 1.37;   // m, the hitting plane (the table's far end)
+  double plane_x = 1.37;  // m, the hitting plane (the table's far end)
   std::vector<double> predict_at{0.3, 0.7};  // s into the flight
   std::vector<std::string> cameras{"side"};  // MJCF cameras, pipeline order
-  double stop_after = 0;   // s; > 0 ends the run early (shorter tests)
+  double stop_after = 0;  // s; > 0 ends the run early (shorter tests)
   std::uint64_t seed = 1;
   // a detection farther than this from the true projection is false
   double false_px = 4.0;
@@ -31,8 +31,8 @@ struct EvalOptions {
 };
 
 struct EvalPrediction {
-  double at = 0;              // s, time of the last frame used
-  int detections = 0;         // used by the fit
+  double at = 0;               // s, time of the last frame used
+  int detections = 0;          // used by the fit
   double seed_error_mm = NAN;  // |predicted - true crossing|, seed estimator
   double ours_error_mm = NAN;  // ours
   double ours_sigma_mm = NAN;  // ours, sqrt(trace of the covariance)
@@ -40,15 +40,15 @@ struct EvalPrediction {
 };
 
 struct EvalResult {
-  int frames = 0;           // frames until the ball crossed the plane
-  int detections = 0;       // correct ones (camera 0 within false_px)
+  int frames = 0;      // frames until the ball crossed the plane
+  int detections = 0;  // correct ones (camera 0 within false_px)
   int false_detections = 0;
   double detection_rate = 0;
-  double px_rms = 0, px_max = 0;  // camera 0, correct detections
-  double mm_rms = 0, mm_max = 0;  // world, frames with a world position
-  double track_ms = 0;            // mean wall time of AddFrames per frame
-  double cross_t = NAN;           // s, true crossing
-  cv::Vec3d cross{NAN, NAN, NAN}; // m
+  double px_rms = 0, px_max = 0;   // camera 0, correct detections
+  double mm_rms = 0, mm_max = 0;   // world, frames with a world position
+  double track_ms = 0;             // mean wall time of AddFrames per frame
+  double cross_t = NAN;            // s, true crossing
+  cv::Vec3d cross{NAN, NAN, NAN};  // m
   std::vector<EvalPrediction> predictions;
 };
 

@@ -15,10 +15,11 @@ VisionPipeline::VisionPipeline(std::vector<PinholeCamera> cameras,
                 " camera(s) needed for this mapping, got " +
                 std::to_string(cameras_.size()));
   }
-  for (size_t i = 0; i < cameras_.size(); ++i) trackers_.emplace_back(o_.tracker);
-  plane_map_ = PlaneScaleMapping::FromCamera(cameras_[0], o_.plane_y, o_.mark_x_lo,
-                                             o_.mark_x_hi, o_.mark_z_lo,
-                                             o_.mark_z_hi);
+  for (size_t i = 0; i < cameras_.size(); ++i)
+    trackers_.emplace_back(o_.tracker);
+  plane_map_ =
+      PlaneScaleMapping::FromCamera(cameras_[0], o_.plane_y, o_.mark_x_lo,
+                                    o_.mark_x_hi, o_.mark_z_lo, o_.mark_z_hi);
 }
 
 void VisionPipeline::Reset() {
@@ -27,8 +28,8 @@ void VisionPipeline::Reset() {
   fit_ = FlightFitResult();
 }
 
-const VisionDetection& VisionPipeline::AddFrames(double t,
-                                                 const std::vector<cv::Mat>& frames) {
+const VisionDetection& VisionPipeline::AddFrames(
+    double t, const std::vector<cv::Mat>& frames) {
   if (frames.size() != cameras_.size()) {
     throw Error("vision pipeline: " + std::to_string(cameras_.size()) +
                 " frame(s) expected, got " + std::to_string(frames.size()));
@@ -52,7 +53,8 @@ const VisionDetection& VisionPipeline::AddFrames(double t,
       if (d.tracks[0].found) {
         d.world = BackProjectToPlane(cameras_[0], d.tracks[0].blob.centroid,
                                      {0, o_.plane_y, 0}, {0, 1, 0});
-        const double s = sp * DepthOf(cameras_[0], d.world) / cameras_[0].K(0, 0);
+        const double s =
+            sp * DepthOf(cameras_[0], d.world) / cameras_[0].K(0, 0);
         d.found = std::isfinite(d.world[0]);
         d.sigma = {s, o_.plane_sigma, s};
       }
@@ -96,8 +98,8 @@ BallPrediction VisionPipeline::Predict(const PredictionTarget& target) {
   return PredictFlight(fit_, o_.fit, target);
 }
 
-BallPrediction VisionPipeline::PredictSeed(const PredictionTarget& target,
-                                           const SeedEstimatorOptions& seed) const {
+BallPrediction VisionPipeline::PredictSeed(
+    const PredictionTarget& target, const SeedEstimatorOptions& seed) const {
   const std::vector<BallObservation> obs = Observations();
   if (static_cast<int>(obs.size()) < o_.min_detections) return {};
   return SeedPredict(obs, target, seed);

@@ -13,7 +13,6 @@
 #define PG_CAMERAS_VISION_PIPELINE_H_
 
 #include <opencv2/core.hpp>
-
 #include <vector>
 
 #include "cameras/ball_tracker.h"
@@ -25,9 +24,9 @@
 namespace pg {
 
 struct CameraSpec {
-  int width = 1920;     // px
-  int height = 1200;    // px
-  double fps = 165.0;   // frames per second
+  int width = 1920;    // px
+  int height = 1200;   // px
+  double fps = 165.0;  // frames per second
   double frame_period() const { return 1.0 / fps; }
 };
 
@@ -37,20 +36,20 @@ struct PipelineOptions {
   double plane_y = 0;  // m, the vertical flight plane y = plane_y
   // reference marks of the plane mapping, in the plane (m)
   double mark_x_lo = -1.0, mark_x_hi = 1.0, mark_z_lo = 0.5, mark_z_hi = 1.5;
-  double pixel_sigma = 0.5;   // px, centroid noise assumed by the fit
-  double plane_sigma = 0.005; // m, spread of the ball about the plane
+  double pixel_sigma = 0.5;          // px, centroid noise assumed by the fit
+  double plane_sigma = 0.005;        // m, spread of the ball about the plane
   double max_reprojection_px = 4.0;  // stereo pairs worse than this are dropped
-  int min_detections = 6;     // before a prediction is made
+  int min_detections = 6;            // before a prediction is made
   TrackerOptions tracker;
-  FlightFitOptions fit;       // fit_spin: (0, 1, 0) in a plane; all for stereo
+  FlightFitOptions fit;  // fit_spin: (0, 1, 0) in a plane; all for stereo
 };
 
 struct VisionDetection {
-  double t = 0;                         // s
-  std::vector<TrackResult> tracks;      // one per camera
-  bool found = false;                   // a world position was made
-  cv::Vec3d world{NAN, NAN, NAN};       // m
-  cv::Vec3d sigma{NAN, NAN, NAN};       // m per axis, as given to the fit
+  double t = 0;                     // s
+  std::vector<TrackResult> tracks;  // one per camera
+  bool found = false;               // a world position was made
+  cv::Vec3d world{NAN, NAN, NAN};   // m
+  cv::Vec3d sigma{NAN, NAN, NAN};   // m per axis, as given to the fit
 };
 
 class VisionPipeline {
@@ -60,7 +59,8 @@ class VisionPipeline {
   VisionPipeline(std::vector<PinholeCamera> cameras, PipelineOptions options);
 
   // The frames of all cameras at time t (s), strictly increasing.
-  const VisionDetection& AddFrames(double t, const std::vector<cv::Mat>& frames);
+  const VisionDetection& AddFrames(double t,
+                                   const std::vector<cv::Mat>& frames);
 
   // Fits the flight to every world detection so far (warm-started from the
   // previous fit) and integrates it to `target`; ok = false before

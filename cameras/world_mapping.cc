@@ -1,9 +1,8 @@
 #include "cameras/world_mapping.h"
 
-#include <opencv2/calib3d.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <opencv2/calib3d.hpp>
 
 namespace pg {
 namespace {

@@ -13,6 +13,9 @@ echo "== our loop vs bare mj_step"
 echo "== Crazyflie swarms, firmware vs bare mj_step"
 ./build/bench/bench_crazyflie --benchmark_repetitions=3 \
   --benchmark_report_aggregates_only=true 2>/dev/null | grep -E "ratio|median"
+echo "== hunt: the default 4-hunter run without video vs bare mj_step"
+./build/bench/bench_hunt --benchmark_repetitions=3 \
+  --benchmark_report_aggregates_only=true 2>/dev/null | grep -E "ratio|median|real time"
 echo "== video: render-only vs render + encode, 640x480 with shadows"
 ./build/bench/bench_video speed 150
 echo "== video: memory over a long 1920x1200 recording"

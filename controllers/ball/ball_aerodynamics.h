@@ -16,12 +16,12 @@
 namespace pg {
 
 struct BallAeroParams {
-  double air_density = 1.29;  // kg/m^3 (seed 004 prints 1.29e3: a typo)
+  double air_density = 1.29;       // kg/m^3 (seed 004 prints 1.29e3: a typo)
   double drag_coefficient = 0.45;  // C_D, seed 004: 0.4-0.5
   // C_L of the Magnus term: 0.084 gives a = 0.001 (w x v) m/s^2 for the
   // 2.7 g ball, the constant of the MPI Tuebingen table-tennis code
   double lift_coefficient = 0.084;
-  double radius = 0.02;            // m
+  double radius = 0.02;  // m
 };
 
 // Acceleration of a ball of mass `mass` (kg) under gravity `g` (m/s^2,
@@ -38,7 +38,9 @@ double DragConstant(const BallAeroParams& p, double mass);
 class BallAerodynamics : public ForceModel {
  public:
   BallAerodynamics(std::string body, BallAeroParams params);
-  std::string name() const override { return "ball_aerodynamics(" + body_ + ")"; }
+  std::string name() const override {
+    return "ball_aerodynamics(" + body_ + ")";
+  }
   void Bind(const mjModel* m) override;
   void Apply(const mjModel* m, mjData* d, mjtNum* qfrc) override;
   const BallAeroParams& params() const { return params_; }

@@ -34,7 +34,8 @@ BallState BallFlightStep(const BallFlightModel& model, const BallState& s,
   for (int i = 0; i < 3; ++i) {
     out.pos[i] = x[i] + dt / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
     out.vel[i] =
-        x[3 + i] + dt / 6.0 * (k1[3 + i] + 2 * k2[3 + i] + 2 * k3[3 + i] + k4[3 + i]);
+        x[3 + i] +
+        dt / 6.0 * (k1[3 + i] + 2 * k2[3 + i] + 2 * k3[3 + i] + k4[3 + i]);
   }
   return out;
 }

@@ -13,16 +13,16 @@
 namespace pg {
 
 struct BallState {
-  double t = 0;                       // s
-  std::array<double, 3> pos{};        // m, world
-  std::array<double, 3> vel{};        // m/s, world
+  double t = 0;                 // s
+  std::array<double, 3> pos{};  // m, world
+  std::array<double, 3> vel{};  // m/s, world
 };
 
 struct BallFlightModel {
   BallAeroParams aero;
-  double mass = 0.0027;                     // kg
+  double mass = 0.0027;                        // kg
   std::array<double, 3> gravity{0, 0, -9.81};  // m/s^2
-  std::array<double, 3> spin{};              // rad/s, world, held constant
+  std::array<double, 3> spin{};                // rad/s, world, held constant
 };
 
 // Integrates from `start` for `duration` seconds with step `dt`; returns the

@@ -10,8 +10,8 @@
 namespace pg {
 
 struct BallObservation {
-  double t = 0;                                // s
-  std::array<double, 3> pos{};                 // m, world
+  double t = 0;                                   // s
+  std::array<double, 3> pos{};                    // m, world
   std::array<double, 3> sigma{1e-3, 1e-3, 1e-3};  // m, noise per axis
 };
 
@@ -20,8 +20,8 @@ struct BallObservation {
 struct PredictionTarget {
   enum class Kind { kTime, kPlane };
   Kind kind = Kind::kPlane;
-  double time = 0;  // s (kTime)
-  int axis = 0;     // 0 x, 1 y, 2 z (kPlane)
+  double time = 0;   // s (kTime)
+  int axis = 0;      // 0 x, 1 y, 2 z (kPlane)
   double value = 0;  // m (kPlane)
   static PredictionTarget AtTime(double t) { return {Kind::kTime, t, 0, 0}; }
   static PredictionTarget AtPlane(int axis, double v) {

@@ -44,7 +44,8 @@ BallState FlightFitResult::State() const {
 }
 
 double FlightFitResult::Stddev(int i) const {
-  return std::sqrt(std::max(cov[static_cast<size_t>(i * kFlightParams + i)], 0.0));
+  return std::sqrt(
+      std::max(cov[static_cast<size_t>(i * kFlightParams + i)], 0.0));
 }
 
 FlightFitResult FitFlight(const std::vector<BallObservation>& obs,
@@ -85,14 +86,15 @@ FlightFitResult FitFlight(const std::vector<BallObservation>& obs,
   // one residual block per observation on a shared trajectory cache
   std::vector<double> times;
   for (const auto& b : obs) times.push_back(b.t);
-  auto cache = std::make_shared<FlightSensitivities>(c, t_ref, times, o.max_step);
+  auto cache =
+      std::make_shared<FlightSensitivities>(c, t_ref, times, o.max_step);
   ceres::Problem problem;
   ceres::LossFunction* loss = nullptr;
   for (size_t i = 0; i < obs.size(); ++i) {
     if (o.huber_sigmas > 0) loss = new ceres::HuberLoss(o.huber_sigmas);
     problem.AddResidualBlock(
-        ObservationResidual::Create(cache, static_cast<int>(i), obs[i]), loss, p,
-        v, &cd, w);
+        ObservationResidual::Create(cache, static_cast<int>(i), obs[i]), loss,
+        p, v, &cd, w);
   }
   if (o.fit_drag) {
     problem.SetParameterLowerBound(&cd, 0, 0.0);
@@ -135,7 +137,8 @@ FlightFitResult FitFlight(const std::vector<BallObservation>& obs,
   so.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
-  fit.ok = summary.termination_type != ceres::FAILURE && summary.IsSolutionUsable();
+  fit.ok =
+      summary.termination_type != ceres::FAILURE && summary.IsSolutionUsable();
   fit.iterations = static_cast<int>(summary.iterations.size());
   fit.rms = std::sqrt(2.0 * summary.final_cost /
                       std::max(summary.num_residuals_reduced, 1));
@@ -190,7 +193,8 @@ FlightFitResult FitFlight(const std::vector<BallObservation>& obs,
   return fit;
 }
 
-BallPrediction PredictFlight(const FlightFitResult& fit, const FlightFitOptions& o,
+BallPrediction PredictFlight(const FlightFitResult& fit,
+                             const FlightFitOptions& o,
                              const PredictionTarget& target, double step,
                              double max_horizon) {
   BallPrediction out;
@@ -243,18 +247,21 @@ BallPrediction PredictFlight(const FlightFitResult& fit, const FlightFitOptions&
     out.pos[i] = sens.Position(0)[i];
     out.vel[i] = sens.Velocity(0)[i];
   }
-  if (target.kind == PredictionTarget::Kind::kPlane) out.pos[target.axis] = target.value;
+  if (target.kind == PredictionTarget::Kind::kPlane)
+    out.pos[target.axis] = target.value;
   // J C J^T; for a plane the crossing time moves too: J - v e_axis^T J / v_axis
   double jac[3][kFlightParams];
   for (int r = 0; r < 3; ++r) {
-    for (int j = 0; j < kFlightParams; ++j) jac[r][j] = sens.Jacobian(0)[r * kFlightParams + j];
+    for (int j = 0; j < kFlightParams; ++j)
+      jac[r][j] = sens.Jacobian(0)[r * kFlightParams + j];
   }
   if (target.kind == PredictionTarget::Kind::kPlane) {
     const int ax = target.axis;
     double row[kFlightParams];
     std::copy(jac[ax], jac[ax] + kFlightParams, row);
     for (int r = 0; r < 3; ++r) {
-      for (int j = 0; j < kFlightParams; ++j) jac[r][j] -= out.vel[r] * row[j] / out.vel[ax];
+      for (int j = 0; j < kFlightParams; ++j)
+        jac[r][j] -= out.vel[r] * row[j] / out.vel[ax];
     }
   }
   for (int a = 0; a < 3; ++a) {

@@ -38,11 +38,11 @@ struct FlightFitResult {
   bool ok = false;
   int iterations = 0;
   int observations = 0;
-  double t_ref = 0;                 // s, the last observation's time
-  std::array<double, 3> pos{};      // m, at t_ref
-  std::array<double, 3> vel{};      // m/s, at t_ref
+  double t_ref = 0;             // s, the last observation's time
+  std::array<double, 3> pos{};  // m, at t_ref
+  std::array<double, 3> vel{};  // m/s, at t_ref
   double drag_coefficient = 0;
-  std::array<double, 3> spin{};     // rad/s
+  std::array<double, 3> spin{};  // rad/s
   // covariance of [pos vel C_D spin], row-major 10x10 (zero for parameters
   // held fixed; NaN if it could not be computed)
   std::array<double, 100> cov{};
@@ -61,9 +61,10 @@ FlightFitResult FitFlight(const std::vector<BallObservation>& obs,
                           const FlightFitResult* warm = nullptr);
 
 // Integrates the fitted flight to `target`; `step` is the RK4 step (s).
-BallPrediction PredictFlight(const FlightFitResult& fit, const FlightFitOptions& o,
-                             const PredictionTarget& target, double step = 0.002,
-                             double max_horizon = 3.0);
+BallPrediction PredictFlight(const FlightFitResult& fit,
+                             const FlightFitOptions& o,
+                             const PredictionTarget& target,
+                             double step = 0.002, double max_horizon = 3.0);
 
 }  // namespace pg
 

@@ -10,7 +10,8 @@ FlightConstants MakeFlightConstants(const BallFlightModel& m) {
   const double s = std::numbers::pi * m.aero.radius * m.aero.radius;
   FlightConstants c;
   c.kd = m.aero.air_density * s / (2.0 * m.mass);
-  c.kl = m.aero.air_density * s * m.aero.lift_coefficient * m.aero.radius / m.mass;
+  c.kl =
+      m.aero.air_density * s * m.aero.lift_coefficient * m.aero.radius / m.mass;
   c.g = m.gravity;
   return c;
 }
@@ -25,7 +26,8 @@ FlightSensitivities::FlightSensitivities(const FlightConstants& c, double t_ref,
 }
 
 void FlightSensitivities::Update(const double* theta) {
-  if (valid_ && std::equal(theta, theta + kFlightParams, theta_.begin())) return;
+  if (valid_ && std::equal(theta, theta + kFlightParams, theta_.begin()))
+    return;
   std::copy(theta, theta + kFlightParams, theta_.begin());
   valid_ = true;
   using J = ceres::Jet<double, kFlightParams>;
@@ -50,7 +52,8 @@ void FlightSensitivities::Update(const double* theta) {
     double t = t_ref_;
     for (int idx : *seq) {
       const double span = times_[idx] - t;
-      const int n = static_cast<int>(std::ceil(std::abs(span) / max_step_ - 1e-9));
+      const int n =
+          static_cast<int>(std::ceil(std::abs(span) / max_step_ - 1e-9));
       for (int k = 0; k < n; ++k) FlightRk4Step(c_, cd, w, span / n, p, v);
       t = times_[idx];
       for (int r = 0; r < 3; ++r) {
@@ -65,7 +68,8 @@ void FlightSensitivities::Update(const double* theta) {
 }
 
 bool ObservationResidual::Evaluate(double const* const* parameters,
-                                   double* residuals, double** jacobians) const {
+                                   double* residuals,
+                                   double** jacobians) const {
   double theta[kFlightParams];
   std::copy(parameters[0], parameters[0] + 3, theta);
   std::copy(parameters[1], parameters[1] + 3, theta + 3);

@@ -27,8 +27,8 @@ constexpr int kFlightParams = 10;
 
 // Constants of  a = -kd C_D |v| v + kl (w x v) + g.
 struct FlightConstants {
-  double kd = 0;  // rho S / (2 m), 1/m per unit C_D
-  double kl = 0;  // rho S C_L r / m, per rad
+  double kd = 0;              // rho S / (2 m), 1/m per unit C_D
+  double kl = 0;              // rho S C_L r / m, per rad
   std::array<double, 3> g{};  // m/s^2
 };
 FlightConstants MakeFlightConstants(const BallFlightModel& m);
@@ -74,13 +74,17 @@ class FlightSensitivities {
                       std::vector<double> times, double max_step);
   // Recomputes unless theta equals the last point.
   void Update(const double* theta);
-  const double* Position(int i) const { return &pos_[3 * static_cast<size_t>(i)]; }
+  const double* Position(int i) const {
+    return &pos_[3 * static_cast<size_t>(i)];
+  }
   // row-major 3 x kFlightParams
   const double* Jacobian(int i) const {
     return &jac_[3 * kFlightParams * static_cast<size_t>(i)];
   }
   // velocity at times[i] (for plane-crossing sensitivities)
-  const double* Velocity(int i) const { return &vel_[3 * static_cast<size_t>(i)]; }
+  const double* Velocity(int i) const {
+    return &vel_[3 * static_cast<size_t>(i)];
+  }
 
  private:
   FlightConstants c_;
@@ -115,7 +119,8 @@ class ObservationResidual : public ceres::SizedCostFunction<3, 3, 3, 1, 3> {
 // A Gaussian prior (x - mean) / sigma on a block of N values.
 template <int N>
 struct GaussianPrior {
-  GaussianPrior(const std::array<double, N>& mean, const std::array<double, N>& sigma)
+  GaussianPrior(const std::array<double, N>& mean,
+                const std::array<double, N>& sigma)
       : mean_(mean), sigma_(sigma) {}
   template <typename T>
   bool operator()(const T* x, T* r) const {

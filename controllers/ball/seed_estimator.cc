@@ -1,14 +1,13 @@
 #include "controllers/ball/seed_estimator.h"
 
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 
 namespace pg {
 
-std::optional<BallState> SeedInitialState(const std::vector<BallObservation>& obs,
-                                          const SeedEstimatorOptions& o) {
+std::optional<BallState> SeedInitialState(
+    const std::vector<BallObservation>& obs, const SeedEstimatorOptions& o) {
   const int n = std::min<int>(o.window, static_cast<int>(obs.size()));
   if (n < 3) return std::nullopt;
   const size_t first = obs.size() - static_cast<size_t>(n);
@@ -59,7 +58,8 @@ BallPrediction SeedPredict(const std::vector<BallObservation>& obs,
     const double h = std::min(o.step, t_end - s.t);
     const BallState next = euler(s, h);
     if (target.kind == PredictionTarget::Kind::kPlane) {
-      const double a = s.pos[ax] - target.value, b = next.pos[ax] - target.value;
+      const double a = s.pos[ax] - target.value,
+                   b = next.pos[ax] - target.value;
       if (a == 0 || a * b < 0) {
         // linear interpolation inside the step
         const double f = a == 0 ? 0.0 : a / (a - b);

@@ -15,17 +15,18 @@
 namespace pg {
 
 struct SeedEstimatorOptions {
-  int window = 10;             // last data points fitted (seed: 10)
+  int window = 10;                // last data points fitted (seed: 10)
   double drag_constant = 0.1351;  // K_m, 1/m (C_D = 0.45 for our ball)
-  double gravity = 9.81;       // m/s^2, along -z
-  double step = 0.001;         // T_s, s
-  double max_horizon = 3.0;    // s, give up on a plane not reached by then
+  double gravity = 9.81;          // m/s^2, along -z
+  double step = 0.001;            // T_s, s
+  double max_horizon = 3.0;       // s, give up on a plane not reached by then
 };
 
 // State at the last observation from the polynomial fits; nullopt with
 // fewer than 3 observations.
-std::optional<BallState> SeedInitialState(const std::vector<BallObservation>& obs,
-                                          const SeedEstimatorOptions& o = {});
+std::optional<BallState> SeedInitialState(
+    const std::vector<BallObservation>& obs,
+    const SeedEstimatorOptions& o = {});
 
 // Forward-Euler prediction from the observations (time order) to `target`.
 BallPrediction SeedPredict(const std::vector<BallObservation>& obs,

@@ -11,7 +11,8 @@
 
 namespace pg::cf {
 
-std::vector<DroneHandles> BindDrones(const mjModel* m, int n, const std::string& who,
+std::vector<DroneHandles> BindDrones(const mjModel* m, int n,
+                                     const std::string& who,
                                      const Rotors* rotors) {
   std::vector<DroneHandles> out;
   for (int i = 0; n <= 0 || i < n; ++i) {
@@ -22,14 +23,16 @@ std::vector<DroneHandles> BindDrones(const mjModel* m, int n, const std::string&
     const int jnt = RequireId(m, mjOBJ_JOINT, DroneName(i) + "_root", who);
     h.qvel = m->jnt_dofadr[jnt];
     for (int k = 0; k < 4; ++k) {
-      h.act[k] = rotors ? -1 : RequireId(m, mjOBJ_ACTUATOR, MotorName(i, k + 1), who);
+      h.act[k] =
+          rotors ? -1 : RequireId(m, mjOBJ_ACTUATOR, MotorName(i, k + 1), who);
       h.site[k] = RequireId(m, mjOBJ_SITE, MotorName(i, k + 1), who);
     }
     out.push_back(h);
   }
   if (out.empty()) throw Error(who + ": no drone body 'cf0' in model");
   if (rotors && static_cast<int>(out.size()) > rotors->drones()) {
-    throw Error(who + ": " + std::to_string(out.size()) + " drones but the rotor model has " +
+    throw Error(who + ": " + std::to_string(out.size()) +
+                " drones but the rotor model has " +
                 std::to_string(rotors->drones()));
   }
   return out;
@@ -37,7 +40,8 @@ std::vector<DroneHandles> BindDrones(const mjModel* m, int n, const std::string&
 
 double MotorThrustN(const mjModel* m, const mjData* d, int a) {
   if (m->actuator_dyntype[a] == mjDYN_NONE) {
-    return std::clamp(d->ctrl[a], m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
+    return std::clamp(d->ctrl[a], m->actuator_ctrlrange[2 * a],
+                      m->actuator_ctrlrange[2 * a + 1]);
   }
   // stateful actuators come last: act index = id - (nu - na)
   return d->act[a - (m->nu - m->na)];
@@ -46,9 +50,11 @@ double MotorThrustN(const mjModel* m, const mjData* d, int a) {
 void RotorDrag::Apply(const mjModel* m, mjData* d, mjtNum* qfrc) {
   for (const DroneHandles& h : drones_) {
     double omega = 0.0;
-    for (int k = 0; k < 4; ++k) omega += PwmToOmega(ThrustToPwm(Thrust(m, d, h, k)));
+    for (int k = 0; k < 4; ++k)
+      omega += PwmToOmega(ThrustToPwm(Thrust(m, d, h, k)));
     const mjtNum* R = d->xmat + 9 * h.body;
-    const mjtNum* v = d->qvel + h.qvel;  // world linear velocity of the body origin
+    const mjtNum* v =
+        d->qvel + h.qvel;  // world linear velocity of the body origin
     mjtNum vb[3], fb[3], fw[3], zero[3] = {0, 0, 0};
     mju_mulMatTVec(vb, R, v, 3, 3);
     for (int k = 0; k < 3; ++k) fb[k] = -k_[k] * omega * vb[k];
@@ -58,7 +64,9 @@ void RotorDrag::Apply(const mjModel* m, mjData* d, mjtNum* qfrc) {
 }
 
 GroundEffect::GroundEffect(int n, double floor_z, double coeff)
-    : RotorForceModel(n), floor_z_(floor_z), coeff_(coeff),
+    : RotorForceModel(n),
+      floor_z_(floor_z),
+      coeff_(coeff),
       min_height_(kPropRadius / 4.0 * std::sqrt(coeff)) {}
 
 double GroundEffect::Gain(double h) const {

@@ -1,8 +1,9 @@
 // Optional aerodynamic effects for Crazyflie swarms as pg::ForceModel
 // classes, each attached separately. They read the motor thrust from the
 // actuator state (filter actuators) or ctrl, or from a cf::Rotors model
-// (ReadThrustFrom), and add forces through mj_applyFT. Forms and coefficients are those collected by
-// gym-pybullet-drones (Panerati et al. 2021, cf2x.urdf); see CRAZYFLIE.md.
+// (ReadThrustFrom), and add forces through mj_applyFT. Forms and coefficients
+// are those collected by gym-pybullet-drones (Panerati et al. 2021, cf2x.urdf);
+// see CRAZYFLIE.md.
 #ifndef CONTROLLERS_CRAZYFLIE_AERO_H_
 #define CONTROLLERS_CRAZYFLIE_AERO_H_
 
@@ -25,7 +26,8 @@ struct DroneHandles {
 };
 // Binds drones cf0..cf<n-1>; n <= 0 binds every cf<i> found from 0 up.
 // With `rotors` the motor actuators are not looked up.
-std::vector<DroneHandles> BindDrones(const mjModel* m, int n, const std::string& who,
+std::vector<DroneHandles> BindDrones(const mjModel* m, int n,
+                                     const std::string& who,
                                      const Rotors* rotors = nullptr);
 // Current thrust of a motor actuator [N].
 double MotorThrustN(const mjModel* m, const mjData* d, int actuator);
@@ -34,13 +36,18 @@ double MotorThrustN(const mjModel* m, const mjData* d, int actuator);
 class RotorForceModel : public ForceModel {
  public:
   explicit RotorForceModel(int n) : n_(n) {}
-  void Bind(const mjModel* m) override { drones_ = BindDrones(m, n_, name(), rotors_.get()); }
+  void Bind(const mjModel* m) override {
+    drones_ = BindDrones(m, n_, name(), rotors_.get());
+  }
   // read the thrust from a rotor model instead of the motor actuators
-  void ReadThrustFrom(std::shared_ptr<const Rotors> rotors) { rotors_ = std::move(rotors); }
+  void ReadThrustFrom(std::shared_ptr<const Rotors> rotors) {
+    rotors_ = std::move(rotors);
+  }
 
  protected:
   // thrust of motor k (0..3) of a bound drone [N]
-  double Thrust(const mjModel* m, const mjData* d, const DroneHandles& h, int k) const {
+  double Thrust(const mjModel* m, const mjData* d, const DroneHandles& h,
+                int k) const {
     return rotors_ ? rotors_->Thrust(h.index, k) : MotorThrustN(m, d, h.act[k]);
   }
   int n_;
@@ -53,7 +60,8 @@ class RotorForceModel : public ForceModel {
 // thrust through Foerster's PWM maps.
 class RotorDrag : public RotorForceModel {
  public:
-  explicit RotorDrag(int n = 0, std::array<double, 3> k = {9.1785e-7, 9.1785e-7, 10.311e-7})
+  explicit RotorDrag(int n = 0, std::array<double, 3> k = {9.1785e-7, 9.1785e-7,
+                                                           10.311e-7})
       : RotorForceModel(n), k_(k) {}
   std::string name() const override { return "crazyflie_rotor_drag"; }
   void Apply(const mjModel* m, mjData* d, mjtNum* qfrc) override;
@@ -68,7 +76,8 @@ class RotorDrag : public RotorForceModel {
 // r = 0.0231348 m; h is clipped at min_height (default: where dF = F).
 class GroundEffect : public RotorForceModel {
  public:
-  explicit GroundEffect(int n = 0, double floor_z = 0.0, double coeff = 11.36859);
+  explicit GroundEffect(int n = 0, double floor_z = 0.0,
+                        double coeff = 11.36859);
   std::string name() const override { return "crazyflie_ground_effect"; }
   void Apply(const mjModel* m, mjData* d, mjtNum* qfrc) override;
   double Gain(double h) const;  // dF / F at rotor height h [m]

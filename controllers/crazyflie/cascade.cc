@@ -162,7 +162,8 @@ Control PidCascade::Tick(const Setpoint& sp, const State& st,
       att_des_[0] = sp.roll_deg;
       att_des_[1] = sp.pitch_deg;
     }
-    rate_des_ = att_.CorrectAttitude({st.roll_deg, st.pitch_deg, st.yaw_deg}, att_des_);
+    rate_des_ =
+        att_.CorrectAttitude({st.roll_deg, st.pitch_deg, st.yaw_deg}, att_des_);
     if (sp.roll == Mode::kVelocity) {
       rate_des_[0] = sp.roll_rate;
       att_.ResetRollAttitude();

@@ -28,15 +28,15 @@ struct Setpoint {
   std::array<double, 3> position{};  // [m] world
   std::array<double, 3> velocity{};  // [m/s] world (body if velocity_body)
   bool velocity_body = false;
-  double roll_deg = 0, pitch_deg = 0, yaw_deg = 0;  // attitude [deg]
+  double roll_deg = 0, pitch_deg = 0, yaw_deg = 0;     // attitude [deg]
   double roll_rate = 0, pitch_rate = 0, yaw_rate = 0;  // [deg/s]
   double thrust = 0;  // [PWM] used when z is kDisable
 };
 
 // estimated state (firmware state_t)
 struct State {
-  std::array<double, 3> position{};  // [m] world
-  std::array<double, 3> velocity{};  // [m/s] world
+  std::array<double, 3> position{};                 // [m] world
+  std::array<double, 3> velocity{};                 // [m/s] world
   double roll_deg = 0, pitch_deg = 0, yaw_deg = 0;  // legacy pitch sign
 };
 

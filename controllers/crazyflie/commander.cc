@@ -14,7 +14,8 @@ double SmoothStep7(double tau) {
 double SmoothStep7Dot(double tau) {
   if (tau <= 0.0 || tau >= 1.0) return 0.0;
   const double t3 = tau * tau * tau;
-  return t3 * (140.0 - 420.0 * tau + 420.0 * tau * tau - 140.0 * tau * tau * tau);
+  return t3 *
+         (140.0 - 420.0 * tau + 420.0 * tau * tau - 140.0 * tau * tau * tau);
 }
 
 Commander::Commander(const RadioConfig& radio, const WatchdogConfig& wd)
@@ -37,7 +38,8 @@ void Commander::Queue(const Packet& p) {
   streaming_ = radio_.stream && p.kind == Kind::kLow;
 }
 
-void Commander::send_position_setpoint(double x, double y, double z, double yaw) {
+void Commander::send_position_setpoint(double x, double y, double z,
+                                       double yaw) {
   Packet p;
   p.sp.x = p.sp.y = p.sp.z = Mode::kAbs;
   p.sp.yaw = Mode::kAbs;
@@ -192,11 +194,10 @@ void Commander::Receive(const Packet& p, const State& st, double t) {
       double g[4] = {p.a[0], p.a[1], p.a[2], p.a[3]};
       if (p.relative) {
         const Setpoint cur = hl_active_ ? Planned(t) : Setpoint{};
-        const double base[4] = {
-            hl_active_ ? cur.position[0] : st.position[0],
-            hl_active_ ? cur.position[1] : st.position[1],
-            hl_active_ ? cur.position[2] : st.position[2],
-            hl_active_ ? cur.yaw_deg : st.yaw_deg};
+        const double base[4] = {hl_active_ ? cur.position[0] : st.position[0],
+                                hl_active_ ? cur.position[1] : st.position[1],
+                                hl_active_ ? cur.position[2] : st.position[2],
+                                hl_active_ ? cur.yaw_deg : st.yaw_deg};
         for (int k = 0; k < 4; ++k) g[k] += base[k];
       }
       StartMove(st, t, g[0], g[1], g[2], g[3], p.duration);
@@ -214,7 +215,8 @@ Setpoint Commander::Update(double t, const State& st) {
     if (have_pending_ || streaming_) {
       ++sent_;
       const bool lost = radio_.loss > 0.0 && rng_.Uniform() < radio_.loss;
-      const double jitter = radio_.jitter_s > 0.0 ? radio_.jitter_s * rng_.Uniform() : 0.0;
+      const double jitter =
+          radio_.jitter_s > 0.0 ? radio_.jitter_s * rng_.Uniform() : 0.0;
       if (lost) {
         ++lost_;
       } else {

@@ -40,7 +40,8 @@ struct WatchdogConfig {
 
 class Commander {
  public:
-  explicit Commander(const RadioConfig& radio = {}, const WatchdogConfig& wd = {});
+  explicit Commander(const RadioConfig& radio = {},
+                     const WatchdogConfig& wd = {});
 
   // low-level set-points (cflib Commander)
   void send_position_setpoint(double x, double y, double z, double yaw_deg);

@@ -25,8 +25,8 @@ namespace pg::cf {
 inline constexpr double kRestHeight = 0.015;
 
 struct DroneSpec {
-  std::array<double, 3> pos{0.0, 0.0, kRestHeight};  // body origin [m, world]
-  double yaw_deg = 0.0;                               // initial heading
+  std::array<double, 3> pos{0.0, 0.0, kRestHeight};    // body origin [m, world]
+  double yaw_deg = 0.0;                                // initial heading
   std::array<double, 4> led_rgba{0.1, 0.6, 1.0, 1.0};  // LED ring colour
 };
 
@@ -34,11 +34,11 @@ struct SwarmConfig {
   // the drones; if empty, `n` drones are placed on the x axis `spacing` apart
   std::vector<DroneSpec> drones;
   int n = 1;
-  double spacing = 0.5;  // [m]
-  double mass = kMass;   // [kg] per drone (decks add mass; inertia is kept)
-  double timestep = 0.001;              // physics step [s]
-  std::string integrator = "Euler";     // "Euler", "RK4" or "implicit"
-  double motor_tau = kMotorTau;         // [s]; 0 gives instantaneous thrust
+  double spacing = 0.5;     // [m]
+  double mass = kMass;      // [kg] per drone (decks add mass; inertia is kept)
+  double timestep = 0.001;  // physics step [s]
+  std::string integrator = "Euler";  // "Euler", "RK4" or "implicit"
+  double motor_tau = kMotorTau;      // [s]; 0 gives instantaneous thrust
   bool floor = true;
   // false leaves out the render-only geoms (board, arms, motors, rotor discs,
   // LEDs): massless and never in contact, so the dynamics are the same bit

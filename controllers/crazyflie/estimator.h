@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+
 #include "src/sim/random.h"
 
 namespace pg::cf {

@@ -29,7 +29,8 @@ int SensorAdr(const mjModel* m, const std::string& name, int dim,
   const int id = RequireId(m, mjOBJ_SENSOR, name, who);
   if (m->sensor_dim[id] != dim) {
     throw Error(who + ": sensor '" + name + "' has dimension " +
-                std::to_string(m->sensor_dim[id]) + ", expected " + std::to_string(dim));
+                std::to_string(m->sensor_dim[id]) + ", expected " +
+                std::to_string(dim));
   }
   return m->sensor_adr[id];
 }
@@ -38,9 +39,11 @@ int SensorAdr(const mjModel* m, const std::string& name, int dim,
 
 std::array<double, 3> QuatToEulerDeg(const double q[4]) {
   const double w = q[0], x = q[1], y = q[2], z = q[3];
-  const double roll = std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
+  const double roll =
+      std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
   const double pitch = std::asin(std::clamp(2.0 * (w * y - z * x), -1.0, 1.0));
-  const double yaw = std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+  const double yaw =
+      std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
   return {roll * kRadToDeg, pitch * kRadToDeg, yaw * kRadToDeg};
 }
 
@@ -61,18 +64,20 @@ void CrazyflieFirmware::Bind(const mjModel* m) {
   const double dt = m->opt.timestep;
   if (IntegerRatio(cfg_.period_s, dt) == 0) {
     throw Error(who + ": period " + std::to_string(cfg_.period_s) +
-                " s is not a multiple of the physics step " + std::to_string(dt) + " s");
+                " s is not a multiple of the physics step " +
+                std::to_string(dt) + " s");
   }
   calls_per_tick_ = IntegerRatio(kTickS, cfg_.period_s);
   if (calls_per_tick_ == 0) {
-    throw Error(who + ": period " + std::to_string(cfg_.period_s) +
-                " s does not divide the firmware's 1 ms main tick (and so the 2 ms "
-                "attitude and 10 ms position loops); use a physics step of 1 ms, "
-                "0.5 ms, 0.25 ms, ...");
+    throw Error(
+        who + ": period " + std::to_string(cfg_.period_s) +
+        " s does not divide the firmware's 1 ms main tick (and so the 2 ms "
+        "attitude and 10 ms position loops); use a physics step of 1 ms, "
+        "0.5 ms, 0.25 ms, ...");
   }
   if (cfg_.rotors && cfg_.drone >= cfg_.rotors->drones()) {
-    throw Error(who + ": the rotor model has " + std::to_string(cfg_.rotors->drones()) +
-                " drones");
+    throw Error(who + ": the rotor model has " +
+                std::to_string(cfg_.rotors->drones()) + " drones");
   }
   for (int k = 0; k < 4 && !cfg_.rotors; ++k) {
     act_[k] = RequireId(m, mjOBJ_ACTUATOR, MotorName(cfg_.drone, k + 1), who);
@@ -82,11 +87,15 @@ void CrazyflieFirmware::Bind(const mjModel* m) {
     throw Error(who + ": the accelerometer model has " +
                 std::to_string(cfg_.accelerometers->drones()) + " drones");
   }
-  if (!cfg_.accelerometers) acc_adr_ = SensorAdr(m, SensorName(cfg_.drone, "acc"), 3, who);
+  if (!cfg_.accelerometers)
+    acc_adr_ = SensorAdr(m, SensorName(cfg_.drone, "acc"), 3, who);
   quat_adr_ = SensorAdr(m, SensorName(cfg_.drone, "quat"), 4, who);
   pos_adr_ = SensorAdr(m, SensorName(cfg_.drone, "pos"), 3, who);
-  const int jnt = RequireId(m, mjOBJ_JOINT, DroneName(cfg_.drone) + "_root", who);
-  if (m->jnt_type[jnt] != mjJNT_FREE) throw Error(who + ": joint '" + DroneName(cfg_.drone) + "_root' is not a free joint");
+  const int jnt =
+      RequireId(m, mjOBJ_JOINT, DroneName(cfg_.drone) + "_root", who);
+  if (m->jnt_type[jnt] != mjJNT_FREE)
+    throw Error(who + ": joint '" + DroneName(cfg_.drone) +
+                "_root' is not a free joint");
   qpos_adr_ = m->jnt_qposadr[jnt];
   qvel_adr_ = m->jnt_dofadr[jnt];
   bound_ = true;
@@ -98,8 +107,9 @@ void CrazyflieFirmware::Reset(const mjModel* m, const mjData* d) {
   cascade_.Reset();
   commander_.Reset();
   positioning_.Reset();
-  estimator_.Reset({d->qpos[qpos_adr_], d->qpos[qpos_adr_ + 1], d->qpos[qpos_adr_ + 2]},
-                   {d->qvel[qvel_adr_], d->qvel[qvel_adr_ + 1], d->qvel[qvel_adr_ + 2]});
+  estimator_.Reset(
+      {d->qpos[qpos_adr_], d->qpos[qpos_adr_ + 1], d->qpos[qpos_adr_ + 2]},
+      {d->qvel[qvel_adr_], d->qvel[qvel_adr_ + 1], d->qvel[qvel_adr_ + 2]});
   calls_ = ticks_ = 0;
   state_ = State{};
   setpoint_ = Setpoint{};
@@ -112,7 +122,8 @@ void CrazyflieFirmware::Compute(const mjModel* m, mjData* d) {
   if (!initialised_) Reset(m, d);
   if (calls_++ % calls_per_tick_ == 0) Tick(m, d);
   if (cfg_.rotors) {
-    for (int k = 0; k < 4; ++k) cfg_.rotors->SetCommand(cfg_.drone, k, PwmToThrust(pwm_[k]));
+    for (int k = 0; k < 4; ++k)
+      cfg_.rotors->SetCommand(cfg_.drone, k, PwmToThrust(pwm_[k]));
   } else {
     for (int k = 0; k < 4; ++k) d->ctrl[act_[k]] = PwmToThrust(pwm_[k]);
   }
@@ -129,15 +140,19 @@ void CrazyflieFirmware::Tick(const mjModel* /*m*/, mjData* d) {
   mjtNum rot[9];
   mju_quat2Mat(rot, q);
   const double* acc =
-      cfg_.accelerometers ? cfg_.accelerometers->SpecificForce(cfg_.drone).data() : s + acc_adr_;
+      cfg_.accelerometers
+          ? cfg_.accelerometers->SpecificForce(cfg_.drone).data()
+          : s + acc_adr_;
   std::array<double, 3> acc_world{};
   for (int r = 0; r < 3; ++r) {
-    acc_world[r] = rot[3 * r] * acc[0] + rot[3 * r + 1] * acc[1] + rot[3 * r + 2] * acc[2];
+    acc_world[r] =
+        rot[3 * r] * acc[0] + rot[3 * r + 1] * acc[1] + rot[3 * r + 2] * acc[2];
   }
   acc_world[2] -= kGravity;
   estimator_.Predict(kTickS, acc_world);
   std::array<double, 3> fix{};
-  if (positioning_.Sample(t, {s[pos_adr_], s[pos_adr_ + 1], s[pos_adr_ + 2]}, fix)) {
+  if (positioning_.Sample(t, {s[pos_adr_], s[pos_adr_ + 1], s[pos_adr_ + 2]},
+                          fix)) {
     estimator_.Correct(fix);
   }
   state_.position = estimator_.position();
@@ -148,7 +163,8 @@ void CrazyflieFirmware::Tick(const mjModel* /*m*/, mjData* d) {
 
   // commander, cascade, mixer
   setpoint_ = commander_.Update(t, state_);
-  const std::array<double, 3> gyro = {s[gyro_adr_] * kRadToDeg, s[gyro_adr_ + 1] * kRadToDeg,
+  const std::array<double, 3> gyro = {s[gyro_adr_] * kRadToDeg,
+                                      s[gyro_adr_ + 1] * kRadToDeg,
                                       s[gyro_adr_ + 2] * kRadToDeg};
   control_ = cascade_.Tick(setpoint_, state_, gyro);
   pwm_ = Mix(control_, cfg_.idle_pwm);

@@ -26,7 +26,8 @@ std::array<std::array<double, 2>, 4> MotorPositions();
 std::array<int, 4> MotorSpin();
 
 // Legacy mixer with r = roll/2, p = pitch/2:
-//   m1 = T - r + p + y, m2 = T - r - p - y, m3 = T + r - p + y, m4 = T + r + p - y.
+//   m1 = T - r + p + y, m2 = T - r - p - y, m3 = T + r - p + y, m4 = T + r + p
+//   - y.
 // If a motor exceeds 65535 the excess is taken off all four (thrust gives way
 // to attitude), then each is clamped to 0..65535. A thrust of 0 stops all
 // motors. `idle_pwm` (firmware idleThrust, default 0) is the floor of a

@@ -50,7 +50,8 @@ double Pid::Update(double measured, bool update_error) {
 
   // integral with anti-windup clamp
   integ_ += error_ * dt_;
-  if (gains_.i_limit > 0.0) integ_ = std::clamp(integ_, -gains_.i_limit, gains_.i_limit);
+  if (gains_.i_limit > 0.0)
+    integ_ = std::clamp(integ_, -gains_.i_limit, gains_.i_limit);
   out_i_ = gains_.ki * integ_;
 
   double out = out_p_ + out_i_ + out_d_;

@@ -16,8 +16,10 @@ double PwmToThrust(double pwm) {
 double ThrustToPwm(double thrust_n) {
   if (thrust_n <= 0.0) return 0.0;
   // a p^2 + b p + (c - F) = 0, positive root
-  const double disc = kThrustB * kThrustB - 4.0 * kThrustA * (kThrustC - thrust_n);
-  const double p = (-kThrustB + std::sqrt(std::max(disc, 0.0))) / (2.0 * kThrustA);
+  const double disc =
+      kThrustB * kThrustB - 4.0 * kThrustA * (kThrustC - thrust_n);
+  const double p =
+      (-kThrustB + std::sqrt(std::max(disc, 0.0))) / (2.0 * kThrustA);
   return std::clamp(p, 0.0, kPwmMax);
 }
 

@@ -24,7 +24,8 @@ Eigen::MatrixXd AngleCost(const std::vector<Eigen::Vector3d>& hunters,
 }
 
 VertexAssigner::VertexAssigner(const ReassignParams& params) : params_(params) {
-  if (params.margin < 0.0) throw pg::Error("VertexAssigner: margin must be >= 0");
+  if (params.margin < 0.0)
+    throw pg::Error("VertexAssigner: margin must be >= 0");
 }
 
 void VertexAssigner::Reset() {
@@ -52,27 +53,33 @@ std::vector<int> VertexAssigner::Candidate(const Eigen::MatrixXd& cost) const {
   }
   Eigen::MatrixXd sub(free_rows.size(), free_cols.size());
   for (size_t r = 0; r < free_rows.size(); ++r) {
-    for (size_t c = 0; c < free_cols.size(); ++c) sub(r, c) = cost(free_rows[r], free_cols[c]);
+    for (size_t c = 0; c < free_cols.size(); ++c)
+      sub(r, c) = cost(free_rows[r], free_cols[c]);
   }
   const Assignment a = SolveAssignment(sub);
   std::vector<int> out = current_;
-  for (size_t r = 0; r < free_rows.size(); ++r) out[free_rows[r]] = free_cols[a.col_of_row[r]];
+  for (size_t r = 0; r < free_rows.size(); ++r)
+    out[free_rows[r]] = free_cols[a.col_of_row[r]];
   return out;
 }
 
 const std::vector<int>& VertexAssigner::Update(const Eigen::MatrixXd& cost) {
   if (!current_.empty() && static_cast<int>(current_.size()) != cost.rows()) {
-    throw pg::Error("VertexAssigner: the number of hunters changed; Reset() first");
+    throw pg::Error(
+        "VertexAssigner: the number of hunters changed; Reset() first");
   }
   const std::vector<int> cand = Candidate(cost);
   if (current_.empty()) {
     current_ = cand;
     committed_.assign(cand.size(), 0);
   } else {
-    const double gain = AssignmentCost(cost, current_) - AssignmentCost(cost, cand);
-    const double needed = params_.mode == ReassignMode::kAlways ? 0.0 : params_.margin;
+    const double gain =
+        AssignmentCost(cost, current_) - AssignmentCost(cost, cand);
+    const double needed =
+        params_.mode == ReassignMode::kAlways ? 0.0 : params_.margin;
     if (cand != current_ && gain > needed) {
-      for (size_t i = 0; i < cand.size(); ++i) hunter_changes_ += cand[i] != current_[i];
+      for (size_t i = 0; i < cand.size(); ++i)
+        hunter_changes_ += cand[i] != current_[i];
       ++switches_;
       current_ = cand;
     }

@@ -11,7 +11,9 @@ double SigmaNorm(double z_norm, double eps) {
   return (std::sqrt(1.0 + eps * z_norm * z_norm) - 1.0) / eps;
 }
 
-double SigmaNorm(const Eigen::Vector3d& z, double eps) { return SigmaNorm(z.norm(), eps); }
+double SigmaNorm(const Eigen::Vector3d& z, double eps) {
+  return SigmaNorm(z.norm(), eps);
+}
 
 Eigen::Vector3d SigmaGrad(const Eigen::Vector3d& z, double eps) {
   return z / std::sqrt(1.0 + eps * z.squaredNorm());
@@ -20,7 +22,8 @@ Eigen::Vector3d SigmaGrad(const Eigen::Vector3d& z, double eps) {
 double Bump(double z, double h) {
   if (z < 0.0) return 0.0;
   if (z < h) return 1.0;
-  if (z <= 1.0) return 0.5 * (1.0 + std::cos(std::numbers::pi * (z - h) / (1.0 - h)));
+  if (z <= 1.0)
+    return 0.5 * (1.0 + std::cos(std::numbers::pi * (z - h) / (1.0 - h)));
   return 0.0;
 }
 
@@ -40,13 +43,15 @@ double PhiBeta(double z, double d_beta, double h) {
   return Bump(z / d_beta, h) * (Sigma1(z - d_beta) - 1.0);
 }
 
-std::vector<Eigen::Vector3d> FlockingCorrection(const std::vector<Eigen::Vector3d>& q,
-                                                const std::vector<Eigen::Vector3d>& p,
-                                                const FlockingParams& params) {
-  if (q.size() != p.size()) throw pg::Error("FlockingCorrection: q and p sizes differ");
+std::vector<Eigen::Vector3d> FlockingCorrection(
+    const std::vector<Eigen::Vector3d>& q,
+    const std::vector<Eigen::Vector3d>& p, const FlockingParams& params) {
+  if (q.size() != p.size())
+    throw pg::Error("FlockingCorrection: q and p sizes differ");
   if (!(params.d > 0 && params.eps > 0 && params.h > 0 && params.h < 1 &&
         params.z_scale > 0)) {
-    throw pg::Error("FlockingCorrection: need d > 0, eps > 0, 0 < h < 1, z_scale > 0");
+    throw pg::Error(
+        "FlockingCorrection: need d > 0, eps > 0, 0 < h < 1, z_scale > 0");
   }
   const double d_beta = SigmaNorm(params.d, params.eps);
   // scaled coordinates: z divided by z_scale

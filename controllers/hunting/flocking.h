@@ -13,7 +13,6 @@
 #define CONTROLLERS_HUNTING_FLOCKING_H_
 
 #include <Eigen/Dense>
-
 #include <vector>
 
 namespace pg::hunt {
@@ -39,14 +38,14 @@ double PhiAlpha(double z, double d_alpha, double r_alpha, double h, double a,
 double PhiBeta(double z, double d_beta, double h);
 
 struct FlockingParams {
-  double d = 0.4;       // d': physical avoidance distance [m]
-  double eps = 0.1;     // sigma-norm parameter [1/m]
-  double h = 0.9;       // bump plateau of phi_beta and b_ij (paper: h_beta 0.9)
+  double d = 0.4;    // d': physical avoidance distance [m]
+  double eps = 0.1;  // sigma-norm parameter [1/m]
+  double h = 0.9;    // bump plateau of phi_beta and b_ij (paper: h_beta 0.9)
   // repulsion gain [1/s^2]: n_ij is ~ the offset in metres at these ranges
   // (|n_ij| < |q_j - q_i|) and -2 < phi_beta < 0, so c1 acts like a spring
   // stiffness; 10 gives ~3 m/s^2 at 0.3 m
   double c1 = 10.0;
-  double c2 = 1.0;      // velocity consensus gain [1/s]
+  double c2 = 1.0;  // velocity consensus gain [1/s]
   // vertical distances are divided by this before the norm (1: the seed's
   // sphere; > 1 an ellipsoid that reaches further up and down, for
   // downwash); the correction is mapped back to world axes
@@ -56,9 +55,9 @@ struct FlockingParams {
 
 // Correction u_i for every agent (same order as q). Throws pg::Error for
 // size mismatch or bad parameters.
-std::vector<Eigen::Vector3d> FlockingCorrection(const std::vector<Eigen::Vector3d>& q,
-                                                const std::vector<Eigen::Vector3d>& p,
-                                                const FlockingParams& params = {});
+std::vector<Eigen::Vector3d> FlockingCorrection(
+    const std::vector<Eigen::Vector3d>& q,
+    const std::vector<Eigen::Vector3d>& p, const FlockingParams& params = {});
 
 }  // namespace pg::hunt
 

@@ -12,10 +12,11 @@ Assignment SolveAssignment(const Eigen::MatrixXd& cost) {
   const int n = static_cast<int>(cost.rows());
   const int m = static_cast<int>(cost.cols());
   if (n > m) {
-    throw pg::Error("SolveAssignment: " + std::to_string(n) + " rows but only " +
-                    std::to_string(m) + " columns");
+    throw pg::Error("SolveAssignment: " + std::to_string(n) +
+                    " rows but only " + std::to_string(m) + " columns");
   }
-  if (!cost.allFinite()) throw pg::Error("SolveAssignment: non-finite cost entry");
+  if (!cost.allFinite())
+    throw pg::Error("SolveAssignment: non-finite cost entry");
   Assignment out;
   out.col_of_row.assign(n, -1);
   if (n == 0) return out;
@@ -74,17 +75,20 @@ Assignment SolveAssignment(const Eigen::MatrixXd& cost) {
   return out;
 }
 
-double AssignmentCost(const Eigen::MatrixXd& cost, const std::vector<int>& col_of_row) {
+double AssignmentCost(const Eigen::MatrixXd& cost,
+                      const std::vector<int>& col_of_row) {
   if (static_cast<int>(col_of_row.size()) != cost.rows()) {
-    throw pg::Error("AssignmentCost: assignment size differs from the cost rows");
+    throw pg::Error(
+        "AssignmentCost: assignment size differs from the cost rows");
   }
   std::vector<char> taken(cost.cols(), 0);
   double sum = 0.0;
   for (int i = 0; i < static_cast<int>(col_of_row.size()); ++i) {
     const int j = col_of_row[i];
     if (j < 0 || j >= cost.cols() || taken[j]) {
-      throw pg::Error("AssignmentCost: column " + std::to_string(j) + " of row " +
-                      std::to_string(i) + " is out of range or used twice");
+      throw pg::Error("AssignmentCost: column " + std::to_string(j) +
+                      " of row " + std::to_string(i) +
+                      " is out of range or used twice");
     }
     taken[j] = 1;
     sum += cost(i, j);

@@ -5,7 +5,6 @@
 #define CONTROLLERS_HUNTING_HUNGARIAN_H_
 
 #include <Eigen/Dense>
-
 #include <vector>
 
 namespace pg::hunt {
@@ -23,7 +22,8 @@ struct Assignment {
 Assignment SolveAssignment(const Eigen::MatrixXd& cost);
 
 // Total cost of a given assignment (checks sizes and distinct columns).
-double AssignmentCost(const Eigen::MatrixXd& cost, const std::vector<int>& col_of_row);
+double AssignmentCost(const Eigen::MatrixXd& cost,
+                      const std::vector<int>& col_of_row);
 
 }  // namespace pg::hunt
 

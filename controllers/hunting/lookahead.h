@@ -9,7 +9,6 @@
 #define CONTROLLERS_HUNTING_LOOKAHEAD_H_
 
 #include <Eigen/Dense>
-
 #include <vector>
 
 namespace pg::hunt {

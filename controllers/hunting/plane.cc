@@ -15,8 +15,9 @@ AgentVertexPlane MakePlane(const Eigen::Vector3d& a, const Eigen::Vector3d& v) {
   AgentVertexPlane p;
   p.r_agent = a.norm();
   p.r_vertex = v.norm();
-  const Eigen::Vector3d v_hat =
-      p.r_vertex > kTiny ? Eigen::Vector3d(v / p.r_vertex) : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d v_hat = p.r_vertex > kTiny
+                                    ? Eigen::Vector3d(v / p.r_vertex)
+                                    : Eigen::Vector3d::UnitX();
   if (p.r_agent <= kTiny) {
     // agent on the target: straight out along the vertex direction
     p.a_hat = v_hat;

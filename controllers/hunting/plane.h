@@ -13,9 +13,9 @@ namespace pg::hunt {
 // onto v's direction.
 struct AgentVertexPlane {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit normal a x v
-  double theta = 0.0;      // angle from a to v [rad], in [0, pi]
-  double r_agent = 0.0;    // |a| [m]
-  double r_vertex = 0.0;   // |v| [m]
+  double theta = 0.0;     // angle from a to v [rad], in [0, pi]
+  double r_agent = 0.0;   // |a| [m]
+  double r_vertex = 0.0;  // |v| [m]
   Eigen::Vector3d a_hat = Eigen::Vector3d::UnitX();  // unit a (v's if a = 0)
 };
 

@@ -19,7 +19,8 @@ std::vector<Eigen::Vector3d> Normalised(std::vector<Eigen::Vector3d> v) {
 }
 
 // all sign combinations of (x, y, z); zero components are not doubled
-void AddSigned(std::vector<Eigen::Vector3d>& out, double x, double y, double z) {
+void AddSigned(std::vector<Eigen::Vector3d>& out, double x, double y,
+               double z) {
   for (double sx : {1.0, -1.0}) {
     if (x == 0.0 && sx < 0) continue;
     for (double sy : {1.0, -1.0}) {
@@ -33,7 +34,8 @@ void AddSigned(std::vector<Eigen::Vector3d>& out, double x, double y, double z) 
 }
 
 // minimal rotation taking unit vector `from` onto unit vector `to`
-Eigen::Matrix3d RotationOnto(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+Eigen::Matrix3d RotationOnto(const Eigen::Vector3d& from,
+                             const Eigen::Vector3d& to) {
   return Eigen::Quaterniond::FromTwoVectors(from, to).toRotationMatrix();
 }
 
@@ -41,10 +43,12 @@ Eigen::Matrix3d RotationOnto(const Eigen::Vector3d& from, const Eigen::Vector3d&
 // two of its neighbours that has every vertex on its inner side
 Eigen::Vector3d FaceNormalAtVertex0(const std::vector<Eigen::Vector3d>& v) {
   double edge = 1e9;
-  for (size_t j = 1; j < v.size(); ++j) edge = std::min(edge, (v[j] - v[0]).norm());
+  for (size_t j = 1; j < v.size(); ++j)
+    edge = std::min(edge, (v[j] - v[0]).norm());
   std::vector<int> nb;
   for (size_t j = 1; j < v.size(); ++j) {
-    if ((v[j] - v[0]).norm() < edge * (1.0 + 1e-9)) nb.push_back(static_cast<int>(j));
+    if ((v[j] - v[0]).norm() < edge * (1.0 + 1e-9))
+      nb.push_back(static_cast<int>(j));
   }
   for (size_t i = 0; i < nb.size(); ++i) {
     for (size_t k = i + 1; k < nb.size(); ++k) {
@@ -62,33 +66,48 @@ Eigen::Vector3d FaceNormalAtVertex0(const std::vector<Eigen::Vector3d>& v) {
 
 int VertexCount(Solid s) {
   switch (s) {
-    case Solid::kTetrahedron: return 4;
-    case Solid::kOctahedron: return 6;
-    case Solid::kCube: return 8;
-    case Solid::kIcosahedron: return 12;
-    case Solid::kDodecahedron: return 20;
+    case Solid::kTetrahedron:
+      return 4;
+    case Solid::kOctahedron:
+      return 6;
+    case Solid::kCube:
+      return 8;
+    case Solid::kIcosahedron:
+      return 12;
+    case Solid::kDodecahedron:
+      return 20;
   }
   return 0;
 }
 
 int EdgeCount(Solid s) {
   switch (s) {
-    case Solid::kTetrahedron: return 6;
-    case Solid::kOctahedron: return 12;
-    case Solid::kCube: return 12;
-    case Solid::kIcosahedron: return 30;
-    case Solid::kDodecahedron: return 30;
+    case Solid::kTetrahedron:
+      return 6;
+    case Solid::kOctahedron:
+      return 12;
+    case Solid::kCube:
+      return 12;
+    case Solid::kIcosahedron:
+      return 30;
+    case Solid::kDodecahedron:
+      return 30;
   }
   return 0;
 }
 
 const char* SolidName(Solid s) {
   switch (s) {
-    case Solid::kTetrahedron: return "tetrahedron";
-    case Solid::kOctahedron: return "octahedron";
-    case Solid::kCube: return "cube";
-    case Solid::kIcosahedron: return "icosahedron";
-    case Solid::kDodecahedron: return "dodecahedron";
+    case Solid::kTetrahedron:
+      return "tetrahedron";
+    case Solid::kOctahedron:
+      return "octahedron";
+    case Solid::kCube:
+      return "cube";
+    case Solid::kIcosahedron:
+      return "icosahedron";
+    case Solid::kDodecahedron:
+      return "dodecahedron";
   }
   return "?";
 }
@@ -105,11 +124,16 @@ Solid SolidForCount(int hunters) {
 double EdgeLength(Solid s, double l) {
   // edge / circumradius of each solid
   switch (s) {
-    case Solid::kTetrahedron: return l * std::sqrt(8.0 / 3.0);
-    case Solid::kOctahedron: return l * std::sqrt(2.0);
-    case Solid::kCube: return l * 2.0 / std::sqrt(3.0);
-    case Solid::kIcosahedron: return l / std::sin(2.0 * std::numbers::pi / 5.0);
-    case Solid::kDodecahedron: return l * 4.0 / (std::sqrt(3.0) * (1.0 + std::sqrt(5.0)));
+    case Solid::kTetrahedron:
+      return l * std::sqrt(8.0 / 3.0);
+    case Solid::kOctahedron:
+      return l * std::sqrt(2.0);
+    case Solid::kCube:
+      return l * 2.0 / std::sqrt(3.0);
+    case Solid::kIcosahedron:
+      return l / std::sin(2.0 * std::numbers::pi / 5.0);
+    case Solid::kDodecahedron:
+      return l * 4.0 / (std::sqrt(3.0) * (1.0 + std::sqrt(5.0)));
   }
   return 0.0;
 }
@@ -150,10 +174,13 @@ Eigen::Matrix3d SolidRotation(Solid s, SolidOrientation orientation,
   } else if (orientation == SolidOrientation::kFaceDown) {
     r = RotationOnto(FaceNormalAtVertex0(v), -Eigen::Vector3d::UnitZ());
   }
-  return Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * r;
+  return Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ())
+             .toRotationMatrix() *
+         r;
 }
 
-std::vector<Eigen::Vector3d> SolidVertices(Solid s, const Eigen::Vector3d& target,
+std::vector<Eigen::Vector3d> SolidVertices(Solid s,
+                                           const Eigen::Vector3d& target,
                                            double l,
                                            const Eigen::Matrix3d& rotation) {
   if (!(l > 0.0)) throw pg::Error("SolidVertices: size l must be > 0 m");
@@ -164,8 +191,9 @@ std::vector<Eigen::Vector3d> SolidVertices(Solid s, const Eigen::Vector3d& targe
 
 std::vector<Eigen::Vector3d> SeedTetrahedron(const Eigen::Vector3d& target,
                                              double l) {
-  return {target + Eigen::Vector3d(l, l, l), target + Eigen::Vector3d(l, -l, -l),
-          target + Eigen::Vector3d(-l, l, -l), target + Eigen::Vector3d(-l, -l, l)};
+  return {
+      target + Eigen::Vector3d(l, l, l), target + Eigen::Vector3d(l, -l, -l),
+      target + Eigen::Vector3d(-l, l, -l), target + Eigen::Vector3d(-l, -l, l)};
 }
 
 }  // namespace pg::hunt

@@ -11,12 +11,17 @@
 #define CONTROLLERS_HUNTING_PLATONIC_H_
 
 #include <Eigen/Dense>
-
 #include <vector>
 
 namespace pg::hunt {
 
-enum class Solid { kTetrahedron, kOctahedron, kCube, kIcosahedron, kDodecahedron };
+enum class Solid {
+  kTetrahedron,
+  kOctahedron,
+  kCube,
+  kIcosahedron,
+  kDodecahedron
+};
 
 // How the solid sits around the target before the extra yaw is applied.
 enum class SolidOrientation {

@@ -11,15 +11,17 @@ namespace pg::hunt {
 
 std::vector<Eigen::Vector3d> ArcWaypoints(const Eigen::Vector3d& agent,
                                           const Eigen::Vector3d& vertex,
-                                          const Eigen::Vector3d& target, int n) {
+                                          const Eigen::Vector3d& target,
+                                          int n) {
   if (n < 1) throw pg::Error("ArcWaypoints: need at least 1 waypoint");
   const AgentVertexPlane p = MakePlane(agent - target, vertex - target);
   std::vector<Eigen::Vector3d> w;
   w.reserve(n);
   for (int i = 1; i <= n; ++i) {
     const double s = static_cast<double>(i) / n;
-    w.push_back(target + PointInPlane(p, s * p.theta,
-                                      p.r_agent + s * (p.r_vertex - p.r_agent)));
+    w.push_back(
+        target +
+        PointInPlane(p, s * p.theta, p.r_agent + s * (p.r_vertex - p.r_agent)));
   }
   w.back() = vertex;  // exact end, free of rounding
   return w;
@@ -34,7 +36,8 @@ double PathLength(const std::vector<Eigen::Vector3d>& path) {
 PurePursuit::PurePursuit(std::vector<Eigen::Vector3d> path, double lookahead)
     : path_(std::move(path)), lookahead_(lookahead) {
   if (path_.empty()) throw pg::Error("PurePursuit: empty path");
-  if (!(lookahead > 0.0)) throw pg::Error("PurePursuit: look-ahead must be > 0 m");
+  if (!(lookahead > 0.0))
+    throw pg::Error("PurePursuit: look-ahead must be > 0 m");
   cumulative_.assign(path_.size(), 0.0);
   for (size_t i = 1; i < path_.size(); ++i) {
     cumulative_[i] = cumulative_[i - 1] + (path_[i] - path_[i - 1]).norm();
@@ -64,7 +67,8 @@ Eigen::Vector3d PurePursuit::LookAhead(const Eigen::Vector3d& position) {
     double t = dd > 0.0 ? (position - path_[k]).dot(d) / dd : 0.0;
     if (k == segment_) {
       // no going back along the current segment
-      const double t0 = dd > 0.0 ? (progress_ - cumulative_[k]) / std::sqrt(dd) : 0.0;
+      const double t0 =
+          dd > 0.0 ? (progress_ - cumulative_[k]) / std::sqrt(dd) : 0.0;
       t = std::max(t, std::clamp(t0, 0.0, 1.0));
     }
     t = std::clamp(t, 0.0, 1.0);
@@ -90,7 +94,8 @@ Eigen::Vector3d PurePursuit::LookAhead(const Eigen::Vector3d& position) {
     const double b = 2.0 * f.dot(d);
     const double c = f.squaredNorm() - l2;
     const double disc = std::max(0.0, b * b - 4.0 * a * c);
-    const double t = std::clamp((-b + std::sqrt(disc)) / (2.0 * a), t_from, 1.0);
+    const double t =
+        std::clamp((-b + std::sqrt(disc)) / (2.0 * a), t_from, 1.0);
     return path_[k] + t * d;
   }
   return path_.back();

@@ -5,7 +5,6 @@
 #define CONTROLLERS_HUNTING_PURSUIT_H_
 
 #include <Eigen/Dense>
-
 #include <vector>
 
 namespace pg::hunt {
@@ -41,13 +40,16 @@ class PurePursuit {
   const std::vector<Eigen::Vector3d>& path() const { return path_; }
   // point of the path at arc length s [m] (clamped to the ends)
   Eigen::Vector3d PointAt(double s) const;
-  void Reset() { segment_ = 0; progress_ = 0.0; }
+  void Reset() {
+    segment_ = 0;
+    progress_ = 0.0;
+  }
 
  private:
   std::vector<Eigen::Vector3d> path_;
   std::vector<double> cumulative_;  // arc length at each point
   double lookahead_;
-  int segment_ = 0;       // segment holding the closest point
+  int segment_ = 0;  // segment holding the closest point
   double progress_ = 0.0;
 };
 

@@ -28,8 +28,10 @@ double MinJerkDdot(double tau) {
 
 TimedArc::TimedArc(const Eigen::Vector3d& agent, const Eigen::Vector3d& vertex,
                    const Eigen::Vector3d& target, double duration, double t0)
-    : target_(target), plane_(MakePlane(agent - target, vertex - target)),
-      duration_(duration), t0_(t0) {
+    : target_(target),
+      plane_(MakePlane(agent - target, vertex - target)),
+      duration_(duration),
+      t0_(t0) {
   if (duration < 0.0) throw pg::Error("TimedArc: duration must be >= 0 s");
   // |P'|^2 = dr^2 + r^2 theta^2, |P''|^2 = 4 dr^2 theta^2 + r^2 theta^4,
   // both largest at the larger radius
@@ -45,7 +47,8 @@ void TimedArc::Derivs(double sigma, Eigen::Vector3d& p, Eigen::Vector3d& d1,
   const double dr = plane_.r_vertex - plane_.r_agent;
   const double r = plane_.r_agent + sigma * dr;
   const double th = plane_.theta;
-  const Eigen::Vector3d u = Eigen::AngleAxisd(sigma * th, plane_.axis) * plane_.a_hat;
+  const Eigen::Vector3d u =
+      Eigen::AngleAxisd(sigma * th, plane_.axis) * plane_.a_hat;
   const Eigen::Vector3d w = plane_.axis.cross(u);  // du/dsigma / theta
   p = target_ + r * u;
   d1 = dr * u + r * th * w;
@@ -68,14 +71,17 @@ Reference TimedArc::At(double t) const {
   return out;
 }
 
-std::vector<Eigen::Vector3d> TimedArc::Sample(double t, double dt, int count) const {
+std::vector<Eigen::Vector3d> TimedArc::Sample(double t, double dt,
+                                              int count) const {
   std::vector<Eigen::Vector3d> w;
   for (int k = 1; k <= count; ++k) w.push_back(At(t + k * dt).p);
   return w;
 }
 
-double MinArcDuration(const Eigen::Vector3d& agent, const Eigen::Vector3d& vertex,
-                      const Eigen::Vector3d& target, double v_max, double a_max) {
+double MinArcDuration(const Eigen::Vector3d& agent,
+                      const Eigen::Vector3d& vertex,
+                      const Eigen::Vector3d& target, double v_max,
+                      double a_max) {
   if (!(v_max > 0.0 && a_max > 0.0)) {
     throw pg::Error("MinArcDuration: v_max and a_max must be > 0");
   }
@@ -83,8 +89,9 @@ double MinArcDuration(const Eigen::Vector3d& agent, const Eigen::Vector3d& verte
   const double d1 = arc.max_rate(), d2 = arc.max_curv();
   // |v| <= d1 1.875 / T, |a| <= (d2 1.875^2 + d1 5.77) / T^2
   const double t_v = kMinJerkPeakRate * d1 / v_max;
-  const double t_a = std::sqrt((d2 * kMinJerkPeakRate * kMinJerkPeakRate +
-                                d1 * kMinJerkPeakAccel) / a_max);
+  const double t_a = std::sqrt(
+      (d2 * kMinJerkPeakRate * kMinJerkPeakRate + d1 * kMinJerkPeakAccel) /
+      a_max);
   return std::max(t_v, t_a);
 }
 
@@ -124,11 +131,13 @@ std::vector<TimedArc> BuildArcs(const std::vector<Eigen::Vector3d>& hunters,
                                 const std::vector<Eigen::Vector3d>& vertices,
                                 const Eigen::Vector3d& target,
                                 const std::vector<int>& assign,
-                                const SimultaneousParams& pr, double& t_common) {
+                                const SimultaneousParams& pr,
+                                double& t_common) {
   t_common = 0.0;
   for (size_t i = 0; i < hunters.size(); ++i) {
-    t_common = std::max(t_common, MinArcDuration(hunters[i], vertices[assign[i]],
-                                                 target, pr.v_max, pr.a_max));
+    t_common =
+        std::max(t_common, MinArcDuration(hunters[i], vertices[assign[i]],
+                                          target, pr.v_max, pr.a_max));
   }
   std::vector<TimedArc> arcs;
   for (size_t i = 0; i < hunters.size(); ++i) {
@@ -144,7 +153,8 @@ SimultaneousPlan PlanSimultaneous(const std::vector<Eigen::Vector3d>& hunters,
                                   const Eigen::Vector3d& target,
                                   const SimultaneousParams& pr) {
   if (hunters.size() != vertices.size() || hunters.empty()) {
-    throw pg::Error("PlanSimultaneous: need as many vertices as hunters (>= 1)");
+    throw pg::Error(
+        "PlanSimultaneous: need as many vertices as hunters (>= 1)");
   }
   const Eigen::MatrixXd cost = AngleCost(hunters, vertices, target);
   SimultaneousPlan plan;
@@ -169,7 +179,8 @@ SimultaneousPlan PlanSimultaneous(const std::vector<Eigen::Vector3d>& hunters,
         double t_c = 0.0;
         const auto arcs = BuildArcs(hunters, vertices, target, cand, pr, t_c);
         const double e = CheckDownwash(arcs, pr.zone, pr.check_dt).exposure_s;
-        if (e < best_exp - 1e-12 || (bi >= 0 && e <= best_exp + 1e-12 && c < best_cost)) {
+        if (e < best_exp - 1e-12 ||
+            (bi >= 0 && e <= best_exp + 1e-12 && c < best_cost)) {
           best_exp = e;
           best_cost = c;
           bi = i;

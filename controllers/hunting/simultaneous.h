@@ -14,7 +14,6 @@
 #define CONTROLLERS_HUNTING_SIMULTANEOUS_H_
 
 #include <Eigen/Dense>
-
 #include <vector>
 
 #include "controllers/hunting/plane.h"
@@ -26,8 +25,9 @@ namespace pg::hunt {
 double MinJerk(double tau);
 double MinJerkDot(double tau);
 double MinJerkDdot(double tau);
-constexpr double kMinJerkPeakRate = 1.875;           // max ds/dtau
-constexpr double kMinJerkPeakAccel = 5.773502691896258;  // max |d2s/dtau2| = 10/sqrt(3)
+constexpr double kMinJerkPeakRate = 1.875;  // max ds/dtau
+constexpr double kMinJerkPeakAccel =
+    5.773502691896258;  // max |d2s/dtau2| = 10/sqrt(3)
 
 // The design-#1 arc from agent to vertex, P(sigma) = target + (r_a + sigma
 // (r_v - r_a)) R(sigma theta) a_hat, sigma in [0, 1], run on the time law
@@ -60,8 +60,10 @@ class TimedArc {
 // Shortest duration [s] for which the arc of agent -> vertex under the
 // minimum-jerk law keeps |v| <= v_max [m/s] and |a| <= a_max [m/s^2]
 // (bounds from max |P'| and |P''|, so conservative).
-double MinArcDuration(const Eigen::Vector3d& agent, const Eigen::Vector3d& vertex,
-                      const Eigen::Vector3d& target, double v_max, double a_max);
+double MinArcDuration(const Eigen::Vector3d& agent,
+                      const Eigen::Vector3d& vertex,
+                      const Eigen::Vector3d& target, double v_max,
+                      double a_max);
 
 struct DownwashZone {
   double radius = 0.25;  // horizontal radius of the column [m]
@@ -69,9 +71,11 @@ struct DownwashZone {
 };
 
 struct DownwashReport {
-  double exposure_s = 0.0;  // sum over ordered pairs of time spent in the column [s]
-  int pairs = 0;            // ordered pairs (upper, lower) ever in conflict
-  double min_horizontal = 1e9;  // smallest horizontal distance while stacked [m]
+  double exposure_s =
+      0.0;        // sum over ordered pairs of time spent in the column [s]
+  int pairs = 0;  // ordered pairs (upper, lower) ever in conflict
+  double min_horizontal =
+      1e9;  // smallest horizontal distance while stacked [m]
 };
 
 // Samples the timed arcs every dt [s] from 0 to the latest arrival.
@@ -79,8 +83,8 @@ DownwashReport CheckDownwash(const std::vector<TimedArc>& arcs,
                              const DownwashZone& zone, double dt = 0.01);
 
 struct SimultaneousParams {
-  double v_max = 0.5;   // [m/s]
-  double a_max = 1.0;   // [m/s^2]
+  double v_max = 0.5;  // [m/s]
+  double a_max = 1.0;  // [m/s^2]
   DownwashZone zone;
   double check_dt = 0.01;  // [s]
   // largest growth of the total angle cost (sum of -cos) a repair may cost

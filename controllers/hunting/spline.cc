@@ -12,10 +12,12 @@ CubicSpline::CubicSpline(std::vector<double> t, std::vector<Eigen::Vector3d> p,
     : t_(std::move(t)), p_(std::move(p)) {
   const int n = static_cast<int>(t_.size());
   if (n < 2 || p_.size() != t_.size()) {
-    throw pg::Error("CubicSpline: need at least 2 knots and one point per time");
+    throw pg::Error(
+        "CubicSpline: need at least 2 knots and one point per time");
   }
   for (int i = 1; i < n; ++i) {
-    if (!(t_[i] > t_[i - 1])) throw pg::Error("CubicSpline: times must increase strictly");
+    if (!(t_[i] > t_[i - 1]))
+      throw pg::Error("CubicSpline: times must increase strictly");
   }
   m_.assign(n, Eigen::Vector3d::Zero());
   if (n == 2) return;  // straight line
@@ -64,18 +66,21 @@ CubicSpline::CubicSpline(std::vector<double> t, std::vector<Eigen::Vector3d> p,
 
 Reference CubicSpline::At(double t) const {
   const int n = static_cast<int>(t_.size());
-  int k = static_cast<int>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
+  int k =
+      static_cast<int>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) -
+      1;
   k = std::clamp(k, 0, n - 2);
   const double h = t_[k + 1] - t_[k];
-  const double u = t - t_[k];        // from the left knot
-  const double w = t_[k + 1] - t;    // to the right knot
+  const double u = t - t_[k];      // from the left knot
+  const double w = t_[k + 1] - t;  // to the right knot
   const Eigen::Vector3d& m0 = m_[k];
   const Eigen::Vector3d& m1 = m_[k + 1];
   // s(t) = m0 w^3/(6h) + m1 u^3/(6h) + (p0/h - m0 h/6) w + (p1/h - m1 h/6) u
   const Eigen::Vector3d c0 = p_[k] / h - m0 * h / 6.0;
   const Eigen::Vector3d c1 = p_[k + 1] / h - m1 * h / 6.0;
   Reference r;
-  r.p = m0 * (w * w * w) / (6.0 * h) + m1 * (u * u * u) / (6.0 * h) + c0 * w + c1 * u;
+  r.p = m0 * (w * w * w) / (6.0 * h) + m1 * (u * u * u) / (6.0 * h) + c0 * w +
+        c1 * u;
   r.v = -m0 * (w * w) / (2.0 * h) + m1 * (u * u) / (2.0 * h) - c0 + c1;
   r.a = m0 * w / h + m1 * u / h;
   return r;

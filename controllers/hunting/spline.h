@@ -6,7 +6,6 @@
 #define CONTROLLERS_HUNTING_SPLINE_H_
 
 #include <Eigen/Dense>
-
 #include <vector>
 
 namespace pg::hunt {

@@ -52,11 +52,13 @@ Eigen::VectorXcd HunterTracker::ClosedLoopPoles() const {
   return acl.eigenvalues();
 }
 
-TrackerCommand HunterTracker::Update(const cf::State& st, const TrackerReference& ref) {
+TrackerCommand HunterTracker::Update(const cf::State& st,
+                                     const TrackerReference& ref) {
   const TrackerParams& pr = params_;
   const double g_deg = pr.gravity * kDeg;  // accel per degree of tilt
   // yaw-aligned frame: world vectors rotated by -yaw
-  const double cy = std::cos(st.yaw_deg * kDeg), sy = std::sin(st.yaw_deg * kDeg);
+  const double cy = std::cos(st.yaw_deg * kDeg),
+               sy = std::sin(st.yaw_deg * kDeg);
   auto to_body = [&](double wx, double wy) {
     return Eigen::Vector2d(cy * wx + sy * wy, -sy * wx + cy * wy);
   };
@@ -80,8 +82,8 @@ TrackerCommand HunterTracker::Update(const cf::State& st, const TrackerReference
   // height PID in units of g, with the reference acceleration fed forward
   const double ez = ref.state.p.z() - st.position[2];
   const double evz = ref.state.v.z() - st.velocity[2];
-  const double az_unsat = ref.state.a.z() / pr.gravity + pr.z_kp * ez + pr.z_kd * evz +
-                          pr.z_ki * z_int_;
+  const double az_unsat = ref.state.a.z() / pr.gravity + pr.z_kp * ez +
+                          pr.z_kd * evz + pr.z_ki * z_int_;
   // integrate only while the output is not saturated the same way
   if (!((az_unsat >= 1.0 && ez > 0) || (az_unsat <= -1.0 && ez < 0))) {
     z_int_ += ez * pr.dt;
@@ -93,7 +95,8 @@ TrackerCommand HunterTracker::Update(const cf::State& st, const TrackerReference
   out.az_g = std::clamp(az_unsat, -1.0, 1.0);
   double az = out.az_g;
   if (pr.tilt_compensation) {
-    const double c = std::cos(st.roll_deg * kDeg) * std::cos(st.pitch_deg * kDeg);
+    const double c =
+        std::cos(st.roll_deg * kDeg) * std::cos(st.pitch_deg * kDeg);
     az = (az + 1.0) / std::max(c, 0.5) - 1.0;
   }
   out.thrust_pwm = SeedThrustMap(az, pr.min_thrust_pwm, pr.max_thrust_pwm);

@@ -26,14 +26,15 @@ struct TrackerParams {
   // lqr gain applied in discrete time (false)
   bool discrete_gain = true;
   // LQR weights on (x, y, vx, vy, phi, theta) and (u_phi, u_theta): seed's
-  Eigen::VectorXd q_diag = (Eigen::VectorXd(6) << 1, 1, 1, 1, 0.01, 0.01).finished();
+  Eigen::VectorXd q_diag =
+      (Eigen::VectorXd(6) << 1, 1, 1, 1, 0.01, 0.01).finished();
   Eigen::VectorXd r_diag = Eigen::Vector2d(0.01, 0.01);
   double gravity = 9.81;       // [m/s^2]
   double rp_limit_deg = 20.0;  // roll/pitch command clamp [deg]
   // height PID: output a_z in units of g (dimensionless), clamped to [-1, 1]
-  double z_kp = 0.4;    // [1/m]
-  double z_ki = 0.1;    // [1/(m s)]
-  double z_kd = 0.35;   // [s/m]
+  double z_kp = 0.4;       // [1/m]
+  double z_ki = 0.1;       // [1/(m s)]
+  double z_kd = 0.35;      // [s/m]
   double z_i_limit = 0.5;  // |ki * integral| cap (units of g)
   // seed: thrust = (a_z + 1) (max - min) / 2 + min; a_z = 0 gives the middle
   double min_thrust_pwm = 10000.0;
@@ -41,8 +42,8 @@ struct TrackerParams {
   // divide a_z + 1 by cos(roll) cos(pitch) (not in the seed)
   bool tilt_compensation = false;
   // yaw PD on the wrapped error -> yaw-rate command [deg/s]
-  double yaw_kp = 2.0;   // [1/s]
-  double yaw_kd = 0.1;   // [-]
+  double yaw_kp = 2.0;  // [1/s]
+  double yaw_kd = 0.1;  // [-]
   double yawrate_limit_dps = 90.0;
 };
 
@@ -53,7 +54,8 @@ struct TrackerReference {
   double yaw_deg = 0.0;
 };
 
-// Firmware set-point: send_setpoint(roll_deg, pitch_deg, yawrate_dps, thrust_pwm).
+// Firmware set-point: send_setpoint(roll_deg, pitch_deg, yawrate_dps,
+// thrust_pwm).
 struct TrackerCommand {
   double roll_deg = 0.0;
   double pitch_deg = 0.0;  // legacy sign (positive = nose up)
@@ -94,7 +96,7 @@ class HunterTracker {
   linsys::StateSpace model_d_;
   Eigen::MatrixXd k_;
   double a_ = 0.0;
-  double z_int_ = 0.0;       // integral of the height error [m s]
+  double z_int_ = 0.0;  // integral of the height error [m s]
   double yaw_err_prev_ = 0.0;
   bool first_ = true;
 };

@@ -28,18 +28,21 @@ void Run(RunContext& ctx) {
 
   // the run with aerodynamics: logged, filmed
   ThrowSim sim(setup, /*with_aero=*/true);
-  CsvLog log(ctx.folder.Path("trajectory.csv"),
-             {"t", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "contact"},
-             static_cast<int>(p.GetInt("log.decimation")));
+  CsvLog log(
+      ctx.folder.Path("trajectory.csv"),
+      {"t", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "contact"},
+      static_cast<int>(p.GetInt("log.decimation")));
   std::unique_ptr<Recorder> video;
   if (ctx.video) {
     video = std::make_unique<Recorder>(
-        sim.model(), ctx.folder.Path("ball_throw.mp4"), VideoOptionsFromParams(p),
+        sim.model(), ctx.folder.Path("ball_throw.mp4"),
+        VideoOptionsFromParams(p),
         std::vector<CameraView>{CameraView::Fixed("side")});
   }
   char label[96];
   std::snprintf(label, sizeof(label), "v0 %.1f m/s, spin %.0f rad/s, Cd %.2f",
-                setup.speed, setup.SpinMagnitude(), setup.aero.drag_coefficient);
+                setup.speed, setup.SpinMagnitude(),
+                setup.aero.drag_coefficient);
   Progress progress("ball_throw", ctx.duration, ctx.progress);
   while (sim.time() < ctx.duration - 0.5 * sim.timestep() && !Interrupted()) {
     sim.Step();
@@ -60,10 +63,10 @@ void Run(RunContext& ctx) {
   ThrowSim vacuum(setup, /*with_aero=*/false);
   vacuum.StepUntil(std::min(ctx.duration, 3.0));
   const double flight = std::isnan(sim.events().first_contact_time)
-                           ? sim.time()
-                           : sim.events().first_contact_time;
-  const std::vector<BallState> ode =
-      IntegrateBallFlight(setup.FlightModel(), setup.StartState(), flight, 1e-4);
+                            ? sim.time()
+                            : sim.events().first_contact_time;
+  const std::vector<BallState> ode = IntegrateBallFlight(
+      setup.FlightModel(), setup.StartState(), flight, 1e-4);
 
   const ThrowEvents& e = sim.events();
   if (std::isnan(e.first_contact_time)) {

@@ -80,7 +80,8 @@ ThrowSetup ThrowSetupFromParams(const ParamSet& p) {
   s.azimuth_deg = p.GetDouble("ball.azimuth_deg");
   s.start = Vec3(p.GetVector("ball.start"));
   s.spin = Vec3(p.GetVector("ball.spin"));
-  s.aero.air_density = p.GetBool("aero.enabled") ? p.GetDouble("aero.air_density") : 0.0;
+  s.aero.air_density =
+      p.GetBool("aero.enabled") ? p.GetDouble("aero.air_density") : 0.0;
   s.aero.drag_coefficient = p.GetDouble("aero.drag_coefficient");
   s.aero.lift_coefficient = p.GetDouble("aero.lift_coefficient");
   s.timestep = p.GetDouble("sim.timestep");
@@ -104,10 +105,12 @@ ThrowSim::ThrowSim(const ThrowSetup& setup, bool with_aero, StepMode mode)
   setup_.mass = model->body_mass[ball_.body];
   setup_.aero.radius = model->geom_size[3 * ball_geom_];
   if (with_aero) {
-    sim_->AddForceModel(std::make_shared<BallAerodynamics>("ball", setup_.aero));
+    sim_->AddForceModel(
+        std::make_shared<BallAerodynamics>("ball", setup_.aero));
   }
   if (setup_.debug_nan_at >= 0) {
-    sim_->AddForceModel(std::make_shared<NanForceInjection>(setup_.debug_nan_at));
+    sim_->AddForceModel(
+        std::make_shared<NanForceInjection>(setup_.debug_nan_at));
   }
   sim_->Start();
   mjData* d = sim_->data();
@@ -155,9 +158,10 @@ void ThrowSim::Step() {
     events_.apex_z = std::max(events_.apex_z, s.pos[2]);
     if (s.in_contact) {
       events_.first_contact_time = s.t;
-      events_.range = std::hypot(s.pos[0] - setup_.start[0],
-                                 s.pos[1] - setup_.start[1]);
-      events_.impact_speed = std::hypot(before.vel[0], before.vel[1], before.vel[2]);
+      events_.range =
+          std::hypot(s.pos[0] - setup_.start[0], s.pos[1] - setup_.start[1]);
+      events_.impact_speed =
+          std::hypot(before.vel[0], before.vel[1], before.vel[2]);
       vz_in_ = before.vel[2];
     }
   } else if (!bounced_ && was_in_contact_ && !s.in_contact) {
@@ -182,9 +186,9 @@ double ThrowSim::MaxDeviationFrom(const std::vector<BallState>& ref) const {
     }
     const auto k = static_cast<size_t>(std::llround((s.t - ref[0].t) / ref_dt));
     if (k >= ref.size()) break;
-    worst = std::max(worst, std::hypot(s.pos[0] - ref[k].pos[0],
-                                       s.pos[1] - ref[k].pos[1],
-                                       s.pos[2] - ref[k].pos[2]));
+    worst = std::max(
+        worst, std::hypot(s.pos[0] - ref[k].pos[0], s.pos[1] - ref[k].pos[1],
+                          s.pos[2] - ref[k].pos[2]));
   }
   return worst;
 }

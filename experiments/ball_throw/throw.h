@@ -18,18 +18,18 @@
 namespace pg {
 
 struct ThrowSetup {
-  double debug_nan_at = -1;    // s; >= 0 injects a NaN force (tests)
-  double speed = 5.0;             // launch speed, m/s
-  double elevation_deg = 20.0;    // above horizontal
-  double azimuth_deg = 0.0;       // from +x towards +y
+  double debug_nan_at = -1;     // s; >= 0 injects a NaN force (tests)
+  double speed = 5.0;           // launch speed, m/s
+  double elevation_deg = 20.0;  // above horizontal
+  double azimuth_deg = 0.0;     // from +x towards +y
   std::array<double, 3> start{-1.3, 0.0, 0.95};  // m, world
   std::array<double, 3> spin{0.0, -100.0, 0.0};  // rad/s, world
   BallAeroParams aero;
-  double timestep = 0.0005;       // s
+  double timestep = 0.0005;  // s
   std::string integrator = "RK4";
   std::array<double, 3> gravity{0, 0, -9.81};
-  double mass = 0.0027;           // kg, read from the model
-  double table_top_z = 0.76;      // m, read from the model
+  double mass = 0.0027;       // kg, read from the model
+  double table_top_z = 0.76;  // m, read from the model
 
   std::array<double, 3> Velocity() const;
   double SpinMagnitude() const;

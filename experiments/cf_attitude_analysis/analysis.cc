@@ -1,7 +1,6 @@
 #include "experiments/cf_attitude_analysis/analysis.h"
 
 #include <Eigen/Dense>
-
 #include <cmath>
 #include <numbers>
 
@@ -51,21 +50,28 @@ linsys::StepMetrics SafeStepInfo(const StateSpace& s) {
 
 void DeclareAnalysisParams(ParamSet& p) {
   const linsys::AttitudeChainParams d;
-  p.AddDouble("gains.rate_kp", d.rate.kp, "roll/pitch rate PID kp (seed 250)", 0);
-  p.AddDouble("gains.rate_ki", d.rate.ki, "roll/pitch rate PID ki (seed 500)", 0);
-  p.AddDouble("gains.rate_kd", d.rate.kd, "roll/pitch rate PID kd (seed 2.5)", 0);
+  p.AddDouble("gains.rate_kp", d.rate.kp, "roll/pitch rate PID kp (seed 250)",
+              0);
+  p.AddDouble("gains.rate_ki", d.rate.ki, "roll/pitch rate PID ki (seed 500)",
+              0);
+  p.AddDouble("gains.rate_kd", d.rate.kd, "roll/pitch rate PID kd (seed 2.5)",
+              0);
   p.AddDouble("gains.rate_ilimit", d.rate.integral_limit,
               "rate PID integral limit (firmware 33.3; seed OCR 33.0)", 0);
-  p.AddDouble("gains.att_kp", d.attitude.kp, "roll/pitch angle PID kp (seed 6)", 0);
-  p.AddDouble("gains.att_ki", d.attitude.ki, "roll/pitch angle PID ki (seed 3)", 0);
-  p.AddDouble("gains.att_kd", d.attitude.kd, "roll/pitch angle PID kd (seed 0)", 0);
+  p.AddDouble("gains.att_kp", d.attitude.kp, "roll/pitch angle PID kp (seed 6)",
+              0);
+  p.AddDouble("gains.att_ki", d.attitude.ki, "roll/pitch angle PID ki (seed 3)",
+              0);
+  p.AddDouble("gains.att_kd", d.attitude.kd, "roll/pitch angle PID kd (seed 0)",
+              0);
   p.AddDouble("gains.att_ilimit", d.attitude.integral_limit,
               "angle PID integral limit (seed 20)", 0);
   p.AddDouble("analysis.plant_gain", d.plant_gain,
               "seed plant: rate = plant_gain / s * PID output (seed 1)", 1e-6);
-  p.AddDouble("analysis.gravity", d.gravity,
-              "g in the translational models, m/s^2 (seed's 0.001665 needs 9.81)",
-              0.1, 100.0);
+  p.AddDouble(
+      "analysis.gravity", d.gravity,
+      "g in the translational models, m/s^2 (seed's 0.001665 needs 9.81)", 0.1,
+      100.0);
   p.AddDouble("analysis.dt", d.dt, "ZOH sample time of the 6/8-state models, s",
               1e-5, 1.0);
   p.AddBool("analysis.seed_rounding", true,
@@ -76,7 +82,8 @@ void DeclareAnalysisParams(ParamSet& p) {
   p.AddDouble("plant.mass", cf::kMass, "Crazyflie mass, kg (flight and model)",
               0.01, 0.1);
   p.AddDouble("plant.motor_tau", cf::kMotorTau,
-              "motor thrust lag, s (flight and plant-informed model)", 0.0, 0.5);
+              "motor thrust lag, s (flight and plant-informed model)", 0.0,
+              0.5);
   p.AddDouble("plant.loop_delay", 0.002,
               "loop delay of the plant-informed model, s (500 Hz ZOH + sensor)",
               0.0, 0.1);
@@ -139,7 +146,8 @@ RollPlant CrazyflieRollPlant(double mass) {
   cf::Control unit;
   unit.roll = 1.0;
   const auto dm = cf::MixUncapped(unit);
-  for (int k = 0; k < 4; ++k) r.torque_per_pwm += pos[k][1] * dm[k] * r.thrust_slope;
+  for (int k = 0; k < 4; ++k)
+    r.torque_per_pwm += pos[k][1] * dm[k] * r.thrust_slope;
   Eigen::Matrix3d inertia;
   inertia << cf::kIxx, cf::kIxy, cf::kIxz, cf::kIxy, cf::kIyy, cf::kIyz,
       cf::kIxz, cf::kIyz, cf::kIzz;
@@ -162,9 +170,9 @@ TransferFunction PlantInformedInner(const linsys::AttitudeChainParams& c,
   if (loop_delay > 0) {
     // first-order Pade (1 - sT/2) / (1 + sT/2)
     const double h = 0.5 * loop_delay;
-    plant = Series(TransferFunction(Eigen::Vector2d(-h, 1.0),
-                                    Eigen::Vector2d(h, 1.0)),
-                   plant);
+    plant = Series(
+        TransferFunction(Eigen::Vector2d(-h, 1.0), Eigen::Vector2d(h, 1.0)),
+        plant);
   }
   const TransferFunction rate_pid =
       TransferFunction::Pid(c.rate.kp, c.rate.ki, c.rate.kd);
@@ -179,20 +187,22 @@ TransferFunction PlantInformedLoop(const linsys::AttitudeChainParams& c,
       PlantInformedInner(c, gain, motor_tau, loop_delay);
   const TransferFunction att_pid =
       TransferFunction::Pid(c.attitude.kp, c.attitude.ki, c.attitude.kd);
-  return Feedback(Series(Series(att_pid, inner), TransferFunction::Integrator()),
-                  one)
+  return Feedback(
+             Series(Series(att_pid, inner), TransferFunction::Integrator()),
+             one)
       .Normalized();
 }
 
 std::string ModelName(int index) {
-  if (index == kPlantInformed) return "cascade with CF plant gain, motor lag, delay";
+  if (index == kPlantInformed)
+    return "cascade with CF plant gain, motor lag, delay";
   return linsys::AttitudeModelName(index);
 }
 
 std::string ModelKey(int index) {
-  static const char* kKeys[kModelCount] = {"full",        "first_truncated",
-                                           "first_averaged", "second_design",
-                                           "second_balanced", "plant_informed"};
+  static const char* kKeys[kModelCount] = {
+      "full",          "first_truncated", "first_averaged",
+      "second_design", "second_balanced", "plant_informed"};
   if (index < 0 || index >= kModelCount) throw pg::Error("ModelKey: bad index");
   return kKeys[index];
 }
@@ -203,8 +213,8 @@ Analysis RunAnalysis(const AnalysisSetup& setup) {
   a.chain = linsys::ComputeAttitudeChain(setup.chain);
   a.plant = CrazyflieRollPlant(setup.mass);
   const linsys::AttitudeChainParams& c = setup.chain;
-  a.plant_informed = linsys::ControllableCanonical(
-      PlantInformedLoop(c, a.plant.gain_deg, setup.motor_tau, setup.loop_delay));
+  a.plant_informed = linsys::ControllableCanonical(PlantInformedLoop(
+      c, a.plant.gain_deg, setup.motor_tau, setup.loop_delay));
   a.plant_inner_poles =
       PlantInformedInner(c, a.plant.gain_deg, setup.motor_tau, setup.loop_delay)
           .Poles();
@@ -236,9 +246,9 @@ Analysis RunAnalysis(const AnalysisSetup& setup) {
   StateSpace bal = ch.second_balanced;
   bal.c = bal.c.topRows(1).eval();
   bal.d = bal.d.topRows(1).eval();
-  for (const StateSpace& m : {ch.outer_ss, ch.first_balanced,
-                              Averaged(ch.first_avg), second, bal,
-                              a.plant_informed}) {
+  for (const StateSpace& m :
+       {ch.outer_ss, ch.first_balanced, Averaged(ch.first_avg), second, bal,
+        a.plant_informed}) {
     a.step_metrics.push_back(SafeStepInfo(m));
   }
 
@@ -246,7 +256,8 @@ Analysis RunAnalysis(const AnalysisSetup& setup) {
   const linsys::StepData sd =
       linsys::StepResponse(ch.outer_ss, 12.0, setup.stepinfo_sample_dt);
   std::vector<double> y(sd.t.size());
-  for (size_t i = 0; i < y.size(); ++i) y[i] = sd.y(static_cast<Eigen::Index>(i), 0);
+  for (size_t i = 0; i < y.size(); ++i)
+    y[i] = sd.y(static_cast<Eigen::Index>(i), 0);
   a.outer_step_sampled = linsys::StepMetricsFromSamples(sd.t, y, 1.0);
 
   // the seed's delay measure on a fine grid (independent of plot.bode_points)
@@ -262,7 +273,8 @@ double CrossingTime(const std::vector<double>& t, const std::vector<double>& y,
                     double level) {
   for (size_t k = 1; k < t.size() && k < y.size(); ++k) {
     if (y[k] >= level && y[k - 1] < level) {
-      return t[k - 1] + (level - y[k - 1]) / (y[k] - y[k - 1]) * (t[k] - t[k - 1]);
+      return t[k - 1] +
+             (level - y[k - 1]) / (y[k] - y[k - 1]) * (t[k] - t[k - 1]);
     }
   }
   return NAN;

@@ -19,9 +19,9 @@ namespace pg::att {
 struct AnalysisSetup {
   linsys::AttitudeChainParams chain;
   // plant-informed model
-  double mass = 0.027;         // kg (for the hover PWM)
-  double motor_tau = 0.072;    // s, first-order thrust lag
-  double loop_delay = 0.002;   // s, first-order Pade
+  double mass = 0.027;        // kg (for the hover PWM)
+  double motor_tau = 0.072;   // s, first-order thrust lag
+  double loop_delay = 0.002;  // s, first-order Pade
   // plot grids
   double w_min = 0.01, w_max = 1000.0;  // rad/s
   int bode_points = 400;
@@ -39,19 +39,19 @@ cf::CascadeGains FirmwareGains(const AnalysisSetup& setup);
 // Roll dynamics of the real airframe around hover, linearised:
 // roll acceleration [deg/s^2] per roll-PID output count [PWM].
 struct RollPlant {
-  double hover_pwm = 0;           // PWM per motor at hover
-  double thrust_slope = 0;        // dF/dPWM at hover, N per count
-  double torque_per_pwm = 0;      // roll torque per roll-PID count, N m
-  double inv_inertia_xx = 0;      // (I^-1)_xx of the full tensor, 1/(kg m^2)
-  double gain_deg = 0;            // deg/s^2 per count (the seed assumes 1)
+  double hover_pwm = 0;       // PWM per motor at hover
+  double thrust_slope = 0;    // dF/dPWM at hover, N per count
+  double torque_per_pwm = 0;  // roll torque per roll-PID count, N m
+  double inv_inertia_xx = 0;  // (I^-1)_xx of the full tensor, 1/(kg m^2)
+  double gain_deg = 0;        // deg/s^2 per count (the seed assumes 1)
 };
 RollPlant CrazyflieRollPlant(double mass);
 
 // Rate / rate set-point (inner loop) and angle / angle set-point (outer
 // loop) of the cascade with rate = gain/s * lag * delay * u.
-linsys::TransferFunction PlantInformedInner(const linsys::AttitudeChainParams& c,
-                                            double gain, double motor_tau,
-                                            double loop_delay);
+linsys::TransferFunction PlantInformedInner(
+    const linsys::AttitudeChainParams& c, double gain, double motor_tau,
+    double loop_delay);
 linsys::TransferFunction PlantInformedLoop(const linsys::AttitudeChainParams& c,
                                            double gain, double motor_tau,
                                            double loop_delay);
@@ -68,7 +68,7 @@ struct Analysis {
   AnalysisSetup setup;
   linsys::AttitudeChain chain;
   RollPlant plant;
-  linsys::StateSpace plant_informed;   // angle / set-point, canonical form
+  linsys::StateSpace plant_informed;  // angle / set-point, canonical form
   std::vector<std::complex<double>> plant_inner_poles;  // rate loop poles
   // step metrics of each model (exact, StepInfo)
   std::vector<linsys::StepMetrics> step_metrics;

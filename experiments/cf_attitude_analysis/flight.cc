@@ -28,7 +28,8 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 void SendRoll(cf::Commander& cmd, const FlightSetup& s, double roll_deg) {
   if (s.path == "thrust") {
     // feed-forward thrust that keeps the vertical force at m g when tilted
-    const double f = s.mass * cf::kGravity / (4.0 * std::cos(roll_deg * kDegToRad));
+    const double f =
+        s.mass * cf::kGravity / (4.0 * std::cos(roll_deg * kDegToRad));
     cmd.send_setpoint(roll_deg, 0.0, 0.0, cf::ThrustToPwm(f));
   } else {
     cmd.send_zdistance_setpoint(roll_deg, 0.0, 0.0, s.hover_z);
@@ -73,25 +74,28 @@ void AnalyseStep(const FlightSetup& s, FlightResult& r) {
 }  // namespace
 
 void DeclareFlightParams(ParamSet& p) {
-  p.AddDouble("flight.hover_z", 1.0, "hover height, m (start and held)", 0.1, 5.0);
-  p.AddDouble("flight.step_time", 0.5, "time of the roll set-point step, s", 0.0,
-              1e4);
+  p.AddDouble("flight.hover_z", 1.0, "hover height, m (start and held)", 0.1,
+              5.0);
+  p.AddDouble("flight.step_time", 0.5, "time of the roll set-point step, s",
+              0.0, 1e4);
   p.AddDouble("flight.roll_step_deg", 10.0, "roll set-point step, deg", -20.0,
               20.0);
   p.AddDouble("flight.timestep", 0.001,
-              "physics step, s (must divide the 1 ms firmware tick)", 1e-5, 0.001);
+              "physics step, s (must divide the 1 ms firmware tick)", 1e-5,
+              0.001);
   p.AddChoice("flight.setpoint_path", "zdistance", {"zdistance", "thrust"},
               "zdistance: send_zdistance_setpoint (height held); thrust: "
               "send_setpoint with feed-forward hover thrust");
   p.AddBool("flight.positioning_noise", true,
             "1 mm Lighthouse noise on the position fixes (seeded by --seed)");
   p.AddInt("log.decimation", 1, "log every n-th physics step to flight.csv", 1);
-  p.AddDouble("camera.distance", 0.35, "tracking camera distance, m", 0.1, 10.0);
+  p.AddDouble("camera.distance", 0.35, "tracking camera distance, m", 0.1,
+              10.0);
   p.AddDouble("camera.azimuth", 0.0,
               "tracking camera azimuth, deg (0 looks along +x: roll is seen)",
               -360.0, 360.0);
-  p.AddDouble("camera.elevation", -10.0, "tracking camera elevation, deg", -90.0,
-              90.0);
+  p.AddDouble("camera.elevation", -10.0, "tracking camera elevation, deg",
+              -90.0, 90.0);
 }
 
 FlightSetup FlightSetupFromParams(const ParamSet& p, const cf::CascadeGains& g,
@@ -100,7 +104,8 @@ FlightSetup FlightSetupFromParams(const ParamSet& p, const cf::CascadeGains& g,
   s.hover_z = p.GetDouble("flight.hover_z");
   s.step_time = p.GetDouble("flight.step_time");
   s.roll_step_deg = p.GetDouble("flight.roll_step_deg");
-  if (s.roll_step_deg == 0.0) throw pg::Error("flight.roll_step_deg must not be 0");
+  if (s.roll_step_deg == 0.0)
+    throw pg::Error("flight.roll_step_deg must not be 0");
   s.timestep = p.GetDouble("flight.timestep");
   s.path = p.GetString("flight.setpoint_path");
   s.positioning_noise = p.GetBool("flight.positioning_noise");
@@ -121,7 +126,8 @@ FlightResult FlyRollStep(const FlightSetup& s, RunContext& ctx) {
   sc.mass = s.mass;
   sc.timestep = s.timestep;
   sc.motor_tau = s.motor_tau;
-  Simulation sim(LoadModelString(cf::CrazyflieMjcf(sc), "cf_attitude_analysis"));
+  Simulation sim(
+      LoadModelString(cf::CrazyflieMjcf(sc), "cf_attitude_analysis"));
   cf::FirmwareConfig fc;
   fc.period_s = s.timestep;
   fc.gains = s.gains;
@@ -142,9 +148,10 @@ FlightResult FlyRollStep(const FlightSetup& s, RunContext& ctx) {
   }
   sim.Start();
   const int body = RequireId(m, mjOBJ_BODY, "cf0", "flight");
-  const int root = m->jnt_qposadr[RequireId(m, mjOBJ_JOINT, "cf0_root", "flight")];
-  const int gyro =
-      m->sensor_adr[RequireId(m, mjOBJ_SENSOR, cf::SensorName(0, "gyro"), "flight")];
+  const int root =
+      m->jnt_qposadr[RequireId(m, mjOBJ_JOINT, "cf0_root", "flight")];
+  const int gyro = m->sensor_adr[RequireId(
+      m, mjOBJ_SENSOR, cf::SensorName(0, "gyro"), "flight")];
 
   CsvLog log(ctx.folder.Path("flight.csv"),
              {"t", "roll_setpoint_deg", "roll_deg", "pitch_deg", "yaw_deg",
@@ -153,7 +160,8 @@ FlightResult FlyRollStep(const FlightSetup& s, RunContext& ctx) {
   std::unique_ptr<Recorder> video;
   if (ctx.video) {
     video = std::make_unique<Recorder>(
-        m, ctx.folder.Path("cf_attitude_step.mp4"), VideoOptionsFromParams(ctx.params),
+        m, ctx.folder.Path("cf_attitude_step.mp4"),
+        VideoOptionsFromParams(ctx.params),
         std::vector<CameraView>{CameraView::Tracking(
             "cf0", s.camera_distance, s.camera_azimuth, s.camera_elevation)});
   }
@@ -186,8 +194,9 @@ FlightResult FlyRollStep(const FlightSetup& s, RunContext& ctx) {
              f.pwm[0], f.pwm[1], f.pwm[2], f.pwm[3]});
     if (video) {
       char line[96];
-      std::snprintf(line, sizeof(line), "roll set-point %.1f deg, roll %.2f deg",
-                    f.roll_sp, f.roll);
+      std::snprintf(line, sizeof(line),
+                    "roll set-point %.1f deg, roll %.2f deg", f.roll_sp,
+                    f.roll);
       video->Observe(m, d, {"Crazyflie firmware cascade, MuJoCo plant", line});
     }
     progress.Update(f.t);

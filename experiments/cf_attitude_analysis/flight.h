@@ -19,12 +19,12 @@
 namespace pg::att {
 
 struct FlightSetup {
-  double hover_z = 1.0;        // m, start and held height
-  double step_time = 0.5;      // s, when the roll step is sent
+  double hover_z = 1.0;    // m, start and held height
+  double step_time = 0.5;  // s, when the roll step is sent
   double roll_step_deg = 10.0;
-  double timestep = 0.001;     // s, physics step
-  double mass = 0.027;         // kg
-  double motor_tau = 0.072;    // s
+  double timestep = 0.001;   // s, physics step
+  double mass = 0.027;       // kg
+  double motor_tau = 0.072;  // s
   // "zdistance": send_zdistance_setpoint (roll set-point, height held);
   // "thrust": send_setpoint with the hover PWM over cos(roll) (no height loop)
   std::string path = "zdistance";
@@ -40,7 +40,7 @@ FlightSetup FlightSetupFromParams(const ParamSet& p, const cf::CascadeGains& g,
 
 struct FlightSample {
   double t = 0;
-  double roll_sp = 0;   // firmware attitude set-point in use, deg
+  double roll_sp = 0;  // firmware attitude set-point in use, deg
   double roll = 0, pitch = 0, yaw = 0;  // true attitude, deg (right-handed)
   double roll_rate = 0;                 // gyro x, deg/s
   double x = 0, y = 0, z = 0;           // m
@@ -49,9 +49,9 @@ struct FlightSample {
 
 struct FlightResult {
   std::vector<FlightSample> samples;  // every physics step
-  double step_onset = NAN;   // s, first tick the firmware used the new set-point
+  double step_onset = NAN;  // s, first tick the firmware used the new set-point
   double hover_pwm = 0;
-  bool completed = false;    // false if interrupted
+  bool completed = false;  // false if interrupted
   std::int64_t video_frames = 0;
   // roll response after the onset, normalised by the step (t from onset)
   std::vector<double> step_t, step_y;

@@ -38,7 +38,8 @@ void Run(RunContext& ctx) {
   const auto& full = analysis.step_metrics[0];
   ctx.folder.Log("cf_attitude_analysis: " +
                  std::to_string(ctx.metrics["seed_numbers_agree"].get<int>()) +
-                 " of " + std::to_string(ctx.metrics["seed_numbers"].get<int>()) +
+                 " of " +
+                 std::to_string(ctx.metrics["seed_numbers"].get<int>()) +
                  " seed numbers agree; roll step rise " +
                  FormatDouble(flight.metrics.rise_time) + " s (full model " +
                  FormatDouble(full.rise_time) + " s), overshoot " +

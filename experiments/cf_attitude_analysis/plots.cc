@@ -81,15 +81,20 @@ void WriteComparisonCsv(const Analysis& a, const FlightSetup& s,
 void WritePlots(const Analysis& a, const FlightSetup& s, const FlightResult& f,
                 RunFolder& folder) {
   // seed figure 8: bode of the full loop and the reduced models
-  PlotFigure mag{"Bode magnitude: full outer loop vs reduced models (seed fig. 8)",
-                 "omega [rad/s]", "|G| [dB]", {}};
+  PlotFigure mag{
+      "Bode magnitude: full outer loop vs reduced models (seed fig. 8)",
+      "omega [rad/s]",
+      "|G| [dB]",
+      {}};
   PlotFigure ph{"Bode phase", "omega [rad/s]", "phase [deg]", {}};
   mag.logx = ph.logx = true;
   mag.width = ph.width = 1200;
   mag.height = ph.height = 450;
   for (int i = 0; i < linsys::kAttitudeModelCount; ++i) {
-    PlotSeries m{ModelName(i), a.w, a.bode[i].mag_db, "lines", i == 0 ? 1 : i + 1};
-    PlotSeries p{ModelName(i), a.w, a.bode[i].phase_deg, "lines", i == 0 ? 1 : i + 1};
+    PlotSeries m{ModelName(i), a.w, a.bode[i].mag_db, "lines",
+                 i == 0 ? 1 : i + 1};
+    PlotSeries p{ModelName(i), a.w, a.bode[i].phase_deg, "lines",
+                 i == 0 ? 1 : i + 1};
     mag.series.push_back(m);
     ph.series.push_back(p);
   }
@@ -97,32 +102,38 @@ void WritePlots(const Analysis& a, const FlightSetup& s, const FlightResult& f,
 
   // seed figures 10 and 11: unit steps
   const double tf = a.t.empty() ? 0.0 : a.t.back();
-  PlotFigure f10{"Step: full loop vs first-order models (seed fig. 10)", "t [s]",
-                 "angle / set-point", {ModelStep(a, 0, 1.0, 1, tf),
-                                       ModelStep(a, 1, 1.0, 2, tf),
-                                       ModelStep(a, 2, 1.0, 3, tf)}};
+  PlotFigure f10{"Step: full loop vs first-order models (seed fig. 10)",
+                 "t [s]",
+                 "angle / set-point",
+                 {ModelStep(a, 0, 1.0, 1, tf), ModelStep(a, 1, 1.0, 2, tf),
+                  ModelStep(a, 2, 1.0, 3, tf)}};
   f10.width = 1100;
   SavePlot(f10, folder.Path("plots/step_first_order.png"));
-  PlotFigure f11{"Step: full loop vs second-order models (seed fig. 11)", "t [s]",
-                 "angle / set-point", {ModelStep(a, 0, 1.0, 1, tf),
-                                       ModelStep(a, 3, 1.0, 2, tf),
-                                       ModelStep(a, 4, 1.0, 3, tf)}};
+  PlotFigure f11{"Step: full loop vs second-order models (seed fig. 11)",
+                 "t [s]",
+                 "angle / set-point",
+                 {ModelStep(a, 0, 1.0, 1, tf), ModelStep(a, 3, 1.0, 2, tf),
+                  ModelStep(a, 4, 1.0, 3, tf)}};
   f11.width = 1100;
   SavePlot(f11, folder.Path("plots/step_second_order.png"));
 
   // the real plant against the models, from the step onset
   const double t_end = f.step_t.empty() ? tf : std::min(tf, f.step_t.back());
-  PlotSeries flight{"MuJoCo Crazyflie, firmware cascade (measured roll)", {}, {},
-                    "lines", 1};
+  PlotSeries flight{
+      "MuJoCo Crazyflie, firmware cascade (measured roll)", {}, {}, "lines", 1};
   for (size_t k = 0; k < f.step_t.size(); ++k) {
     flight.x.push_back(f.step_t[k]);
     flight.y.push_back(s.roll_step_deg * f.step_y[k]);
   }
-  PlotSeries sp{"roll set-point", {0.0, t_end}, {s.roll_step_deg, s.roll_step_deg},
-                "lines", 4};
+  PlotSeries sp{"roll set-point",
+                {0.0, t_end},
+                {s.roll_step_deg, s.roll_step_deg},
+                "lines",
+                4};
   PlotFigure cmp{"Roll step " + Fixed(s.roll_step_deg, 0) +
                      " deg: real plant vs analytic models",
-                 "t since set-point step [s]", "roll [deg]",
+                 "t since set-point step [s]",
+                 "roll [deg]",
                  {flight, ModelStep(a, 0, s.roll_step_deg, 2, t_end),
                   ModelStep(a, 2, s.roll_step_deg, 3, t_end),
                   ModelStep(a, 3, s.roll_step_deg, 5, t_end),
@@ -146,11 +157,14 @@ void WritePlots(const Analysis& a, const FlightSetup& s, const FlightResult& f,
     z.x.push_back(v.t);
     z.y.push_back(1e3 * (v.z - s.hover_z));
   }
-  PlotFigure att{"Flight: attitude", "t [s]", "angle [deg]", {rsp, roll, pitch}};
+  PlotFigure att{
+      "Flight: attitude", "t [s]", "angle [deg]", {rsp, roll, pitch}};
   PlotFigure side{"Flight: sideways drift (the tilt accelerates the drone)",
-                  "t [s]", "y [m]", {y}};
-  PlotFigure height{"Flight: height error (height loop)", "t [s]", "z error [mm]",
-                    {z}};
+                  "t [s]",
+                  "y [m]",
+                  {y}};
+  PlotFigure height{
+      "Flight: height error (height loop)", "t [s]", "z error [mm]", {z}};
   att.height = side.height = height.height = 330;
   SavePlots({att, side, height}, folder.Path("plots/flight.png"));
 }

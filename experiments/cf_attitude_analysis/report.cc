@@ -40,7 +40,8 @@ json Poles(const std::vector<std::complex<double>>& p) {
 }
 
 json PolesOf(const Eigen::VectorXcd& p) {
-  return Poles(std::vector<std::complex<double>>(p.data(), p.data() + p.size()));
+  return Poles(
+      std::vector<std::complex<double>>(p.data(), p.data() + p.size()));
 }
 
 json Ss(const linsys::StateSpace& s) {
@@ -56,8 +57,9 @@ json Step(const linsys::StepMetrics& m) {
           {"peak_time_s", m.peak_time}};
 }
 
-std::string F(double v, int d) { return std::isfinite(v) ? Fixed(v, d) : "n/a"; }
-
+std::string F(double v, int d) {
+  return std::isfinite(v) ? Fixed(v, d) : "n/a";
+}
 
 // poles as "a, b +- c j" text
 std::string PoleText(const std::vector<std::complex<double>>& p) {
@@ -104,7 +106,8 @@ void WriteRealPlantSection(const Analysis& a, const FlightSetup& s,
        << F(m.rise_time, 4) << " | " << F(m.overshoot_pct, 2) << " | "
        << F(m.peak_time, 3) << " | " << F(m.settling_time, 3) << " |\n";
   };
-  row("**MuJoCo flight (measured roll)**", CrossingTime(f.step_t, f.step_y, 0.1),
+  row("**MuJoCo flight (measured roll)**",
+      CrossingTime(f.step_t, f.step_y, 0.1),
       CrossingTime(f.step_t, f.step_y, 0.9), f.metrics);
   for (int i = 0; i < kModelCount; ++i) {
     row(ModelName(i), CrossingTime(a.t, a.step[i], 0.1),
@@ -117,9 +120,11 @@ void WriteRealPlantSection(const Analysis& a, const FlightSetup& s,
 
   double wn = NAN, zeta = NAN;
   FastestPair(a.plant_inner_poles, wn, zeta);
-  md << "\nWhy they differ. The seed's chain takes the plant as rate = (1/s) u: "
+  md << "\nWhy they differ. The seed's chain takes the plant as rate = (1/s) "
+        "u: "
         "unit gain, no motors, continuous loops. The airframe gives "
-     << Fixed(a.plant.gain_deg, 4) << " deg/s^2 per roll-PID count (thrust slope "
+     << Fixed(a.plant.gain_deg, 4)
+     << " deg/s^2 per roll-PID count (thrust slope "
      << Fixed(a.plant.thrust_slope * 1e6, 4) << " uN per PWM at the hover PWM "
      << Fixed(a.plant.hover_pwm, 1) << ", arm and mixer, (I^-1)_xx "
      << Fixed(a.plant.inv_inertia_xx, 1) << " 1/(kg m^2)), the thrust lags by "
@@ -127,7 +132,8 @@ void WriteRealPlantSection(const Analysis& a, const FlightSetup& s,
      << " ms, and the firmware runs the loops at 500 Hz on sensors one physics "
         "step old (modelled as a "
      << Fixed(a.setup.loop_delay * 1e3, 1)
-     << " ms Pade delay). These change the inner rate loop: its poles move from "
+     << " ms Pade delay). These change the inner rate loop: its poles move "
+        "from "
      << PoleText(a.chain.inner_poles) << " (seed plant) to "
      << PoleText(a.plant_inner_poles) << " 1/s";
   if (std::isfinite(wn)) {
@@ -138,7 +144,8 @@ void WriteRealPlantSection(const Analysis& a, const FlightSetup& s,
         "(seed plant: "
      << PoleText(a.chain.outer_poles)
      << " 1/s), set by the attitude PID and several times slower than the "
-        "rate loop, so the step changes little: the lag delays the start (t10), the "
+        "rate loop, so the step changes little: the lag delays the start "
+        "(t10), the "
         "less damped rate loop then pushes the middle of the rise, and the "
         "overshoot moves by a fraction of a percent. The plant-informed row is "
         "the seed's cascade with all three effects. What the linear models "
@@ -184,11 +191,12 @@ json AnalysisMetrics(const Analysis& a) {
                      {"discrete", Ss(c.six_state_d)}};
   ch["eight_state"] = {{"continuous", Ss(c.eight_state)},
                        {"discrete", Ss(c.eight_state_d)}};
-  ch["lqr"] = {{"k_seed_convention", Mat(c.k_seed_convention)},
-               {"k_continuous", Mat(c.lqr_continuous.k)},
-               {"poles_continuous", PolesOf(c.lqr_continuous.closed_loop_poles)},
-               {"k_discrete", Mat(c.lqr_discrete.k)},
-               {"poles_discrete", PolesOf(c.lqr_discrete.closed_loop_poles)}};
+  ch["lqr"] = {
+      {"k_seed_convention", Mat(c.k_seed_convention)},
+      {"k_continuous", Mat(c.lqr_continuous.k)},
+      {"poles_continuous", PolesOf(c.lqr_continuous.closed_loop_poles)},
+      {"k_discrete", Mat(c.lqr_discrete.k)},
+      {"poles_discrete", PolesOf(c.lqr_discrete.closed_loop_poles)}};
   ch["max_delay_difference_s"] = {{"first_truncated", a.delay_truncated},
                                   {"first_averaged", a.delay_averaged},
                                   {"second_design", a.delay_second}};

@@ -24,8 +24,8 @@ class RowWriter {
   // an approximate statement ("~0.4 s"): within one unit of its digit
   void Rough(const std::string& q, double seed, int decimals, double ours,
              const std::string& note) {
-    out_.push_back({section_, q, seed, decimals, ours, std::pow(10.0, -decimals),
-                    false, note});
+    out_.push_back({section_, q, seed, decimals, ours,
+                    std::pow(10.0, -decimals), false, note});
   }
   void Magnitude(const std::string& q, double seed, int decimals, double ours,
                  const std::string& note) {
@@ -102,7 +102,8 @@ std::vector<SeedRow> SeedRows(const Analysis& a) {
   for (int i = 0; i < 4; ++i) {
     w.Add("sigma " + std::to_string(i + 1), hsv[i], 4, c.hsv[i],
           i == 1 ? "one unit of the last digit off; realisation-invariant, the "
-                   "other three and the 1st-order model match: OCR/transcription slip"
+                   "other three and the 1st-order model match: "
+                   "OCR/transcription slip"
                  : "");
   }
 
@@ -117,8 +118,8 @@ std::vector<SeedRow> SeedRows(const Analysis& a) {
   w.Add("A hat = C A C^-1", -5.3155, 4, -c.first_a);
   w.Add("B hat = C B", 5.8363, 4, c.first_b);
   w.Add("averaged coefficient", 5.5759, 4, c.first_avg);
-  w.Rough("max time-delay difference, truncated [s]", 0.002, 3, a.delay_truncated,
-          "~2 ms; phase gap / omega at the largest gap");
+  w.Rough("max time-delay difference, truncated [s]", 0.002, 3,
+          a.delay_truncated, "~2 ms; phase gap / omega at the largest gap");
   w.Rough("max time-delay difference, averaged [s]", 0.002, 3, a.delay_averaged,
           "~2 ms");
   w.Rough("averaged model rise time [s]", 0.4, 1, a.step_metrics[2].rise_time,
@@ -145,30 +146,36 @@ std::vector<SeedRow> SeedRows(const Analysis& a) {
   w.Add("angle TF num 1", 417, 0, ga.num()[1]);
   w.Add("angle TF den s", 73.08, 2, ga.den()[1]);
   w.Add("angle TF den 1", 384.4, 1, ga.den()[2]);
-  const std::string garbled = "OCR scatters it over two lines; read as (4.286s^2 + 419.4s - 12.89)/(...)";
+  const std::string garbled =
+      "OCR scatters it over two lines; read as (4.286s^2 + 419.4s - "
+      "12.89)/(...)";
   w.Add("rate TF num s^2", 4.286, 3, gr.num()[0], garbled);
   w.Add("rate TF num s", 419.4, 1, gr.num()[1]);
   w.Add("rate TF num 1", -12.89, 2, gr.num()[2]);
 
   w.Section("second order from stepinfo");
   w.Add("Tr, exact [s]", 0.2948, 4, c.outer_step.rise_time);
-  w.Add("Tr, sampled every 7.5 ms [s]", 0.2948, 4, a.outer_step_sampled.rise_time,
+  w.Add("Tr, sampled every 7.5 ms [s]", 0.2948, 4,
+        a.outer_step_sampled.rise_time,
         "MATLAB stepinfo works on the sampled step()");
   w.Add("Mp, exact [%]", 5.9900, 4, c.outer_step.overshoot_pct,
         "exact peak 5.990057 prints 5.9901");
-  w.Add("Mp, sampled every 7.5 ms [%]", 5.9900, 4, a.outer_step_sampled.overshoot_pct);
+  w.Add("Mp, sampled every 7.5 ms [%]", 5.9900, 4,
+        a.outer_step_sampled.overshoot_pct);
   w.Add("wn = 1.8 / Tr", 6.1058, 4, c.wn,
         c.params.seed_rounding ? "from Tr rounded to 4 decimals"
                                : "exact Tr (analysis.seed_rounding = false)");
-  w.Magnitude("zeta", -0.6673, 4, c.zeta,
-              "compared in magnitude: the |ln| formula is positive and the seed's "
-              "own 8.1488 = 2 * 0.6673 * 6.1058 uses +0.6673");
+  w.Magnitude(
+      "zeta", -0.6673, 4, c.zeta,
+      "compared in magnitude: the |ln| formula is positive and the seed's "
+      "own 8.1488 = 2 * 0.6673 * 6.1058 uses +0.6673");
   const auto& g2 = c.second_design_tf;
   w.Add("TF num", 37.2808, 4, g2.num()[0]);
   w.Add("TF den s", 8.1488, 4, g2.den()[1]);
   w.Add("TF den 1", 37.2808, 4, g2.den()[2]);
-  const StateSpace cc = linsys::Similarity(
-      c.second_design_canonical, Eigen::Vector2d(1.0 / 8, 1.0 / 64).asDiagonal());
+  const StateSpace cc =
+      linsys::Similarity(c.second_design_canonical,
+                         Eigen::Vector2d(1.0 / 8, 1.0 / 64).asDiagonal());
   const std::string scale = "ours after MATLAB's scaling x = diag(1/8, 1/64) z";
   w.Add("companion A11", -8.149, 3, cc.a(0, 0), scale);
   w.Add("companion A12", -4.66, 2, cc.a(0, 1));
@@ -221,7 +228,8 @@ std::vector<SeedRow> SeedRows(const Analysis& a) {
   return rows;
 }
 
-std::string SeedTableMarkdown(const Analysis& a, const std::vector<SeedRow>& rows) {
+std::string SeedTableMarkdown(const Analysis& a,
+                              const std::vector<SeedRow>& rows) {
   const linsys::AttitudeChainParams& p = a.chain.params;
   std::ostringstream s;
   s << "# Seed 000 attitude chain: seed vs ours\n\n"
@@ -229,16 +237,18 @@ std::string SeedTableMarkdown(const Analysis& a, const std::vector<SeedRow>& row
     << " / " << Fixed(p.rate.ki, 2) << " / " << Fixed(p.rate.kd, 3)
     << ", attitude PID " << Fixed(p.attitude.kp, 2) << " / "
     << Fixed(p.attitude.ki, 2) << " / " << Fixed(p.attitude.kd, 3)
-    << ", plant gain " << Fixed(p.plant_gain, 4) << ", g " << Fixed(p.gravity, 3)
-    << ", dt " << Fixed(p.dt, 4) << " s, Q diag (";
+    << ", plant gain " << Fixed(p.plant_gain, 4) << ", g "
+    << Fixed(p.gravity, 3) << ", dt " << Fixed(p.dt, 4) << " s, Q diag (";
   for (int i = 0; i < p.q_diag.size(); ++i) s << (i ? ", " : "") << p.q_diag[i];
   s << "), R diag (";
   for (int i = 0; i < p.r_diag.size(); ++i) s << (i ? ", " : "") << p.r_diag[i];
   s << "), seed_rounding " << (p.seed_rounding ? "on" : "off") << ".\n\n"
-    << "A printed value agrees when |ours - seed| is at most half a unit of its "
+    << "A printed value agrees when |ours - seed| is at most half a unit of "
+       "its "
        "last printed digit; an approximate statement (~) when it is within one "
        "unit. Readings of garbled OCR: docs/ATTITUDE_ANALYSIS.md.\n\n"
-    << "| section | quantity | seed | ours | ours - seed | tolerance | agrees | note |\n"
+    << "| section | quantity | seed | ours | ours - seed | tolerance | agrees "
+       "| note |\n"
     << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   int agree = 0;
   char diff[32], tol[32];

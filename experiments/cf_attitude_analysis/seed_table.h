@@ -5,7 +5,6 @@
 #define PG_EXPERIMENTS_CF_ATTITUDE_ANALYSIS_SEED_TABLE_H_
 
 #include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
@@ -16,10 +15,10 @@ namespace pg::att {
 struct SeedRow {
   std::string section;
   std::string quantity;
-  double seed = 0;     // as printed
-  int decimals = 0;    // printed decimals; tolerance 0.5 * 10^-decimals
-  double ours = 0;     // in the seed's convention (see note)
-  double tolerance = 0;  // explicit tolerance for rough values (else 0)
+  double seed = 0;           // as printed
+  int decimals = 0;          // printed decimals; tolerance 0.5 * 10^-decimals
+  double ours = 0;           // in the seed's convention (see note)
+  double tolerance = 0;      // explicit tolerance for rough values (else 0)
   bool compare_abs = false;  // compare magnitudes (a sign the OCR garbled)
   std::string note;
 
@@ -33,7 +32,8 @@ struct SeedRow {
 std::vector<SeedRow> SeedRows(const Analysis& a);
 
 // attitude_chain.md: the table with a header naming the configuration.
-std::string SeedTableMarkdown(const Analysis& a, const std::vector<SeedRow>& rows);
+std::string SeedTableMarkdown(const Analysis& a,
+                              const std::vector<SeedRow>& rows);
 nlohmann::json SeedRowsJson(const std::vector<SeedRow>& rows);
 
 // number with `decimals` decimals ("%.*f")

@@ -55,13 +55,15 @@ double Rms(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 // magnitude [dB] and phase [deg] of a model at w
-void ModelBode(const fit::FitResult& r, int order, double w, double* db, double* deg) {
+void ModelBode(const fit::FitResult& r, int order, double w, double* db,
+               double* deg) {
   double re = 0.0, im = 0.0;
   const double d = r.value[r.Index("delay")];
   if (order == 1) {
     fit::FirstOrderFrequency(w, r.value[0], r.value[1], d, &re, &im);
   } else {
-    fit::SecondOrderFrequency(w, r.value[0], r.value[1], r.value[2], d, &re, &im);
+    fit::SecondOrderFrequency(w, r.value[0], r.value[1], r.value[2], d, &re,
+                              &im);
   }
   *db = 20.0 * std::log10(std::hypot(re, im));
   *deg = std::atan2(im, re) * 180.0 / kPi;
@@ -101,12 +103,13 @@ void RunAttitudePart(RunContext& ctx, Tables& tables) {
     fit::Corrupt(spikes, spiky, b);
   }
   {
-    CsvLog log(ctx.folder.Path("attitude_flight.csv"),
-               {"t", "roll_sp", "roll", "roll_noisy", "roll_outliers", "x", "y", "z"},
-               static_cast<int>(p.GetInt("log.decimation")));
+    CsvLog log(
+        ctx.folder.Path("attitude_flight.csv"),
+        {"t", "roll_sp", "roll", "roll_noisy", "roll_outliers", "x", "y", "z"},
+        static_cast<int>(p.GetInt("log.decimation")));
     for (size_t i = 0; i < rec.t.size(); ++i) {
-      log.Log({rec.t[i], rec.roll_sp[i], rec.roll[i], noisy[i], spikes[i], rec.x[i],
-               rec.y[i], rec.z[i]});
+      log.Log({rec.t[i], rec.roll_sp[i], rec.roll[i], noisy[i], spikes[i],
+               rec.x[i], rec.y[i], rec.z[i]});
     }
   }
 
@@ -147,41 +150,51 @@ void RunAttitudePart(RunContext& ctx, Tables& tables) {
     const auto w = fit::LogSpace(2.0 * kPi * 0.3, 2.0 * kPi * f_hi, 24);
     fc = fit::EmpiricalFrequencyResponse(tt, u, y, w, sig);
     fn = fit::EmpiricalFrequencyResponse(tt, u, y_noisy, w, sig);
-    CsvLog log(ctx.folder.Path("frequency_response.csv"),
-               {"w", "re", "im", "sigma", "re_noisy", "im_noisy", "sigma_noisy"});
+    CsvLog log(
+        ctx.folder.Path("frequency_response.csv"),
+        {"w", "re", "im", "sigma", "re_noisy", "im_noisy", "sigma_noisy"});
     for (size_t k = 0; k < fc.size(); ++k) {
-      log.Log({fc[k].w, fc[k].re, fc[k].im, fc[k].sigma, fn[k].re, fn[k].im, fn[k].sigma});
+      log.Log({fc[k].w, fc[k].re, fc[k].im, fc[k].sigma, fn[k].re, fn[k].im,
+               fn[k].sigma});
     }
   } else {
-    tables.notes.push_back("attitude: no chirp (flight shorter than the chirp needs)");
+    tables.notes.push_back(
+        "attitude: no chirp (flight shorter than the chirp needs)");
   }
 
   const SeedModels seed;
   std::vector<fit::FitResult> step_fits[4], chirp_fits[2];
-  const char* col[4] = {"steps_noise_free", "steps_noisy", "steps_outliers_plain",
-                        "steps_outliers_robust"};
+  const char* col[4] = {"steps_noise_free", "steps_noisy",
+                        "steps_outliers_plain", "steps_outliers_robust"};
   for (const ModelKind& mk : kModels) {
     const std::string key = std::to_string(mk.order) + (mk.delay ? "d" : "");
-    step_fits[0].push_back(FitStepModel(mk.order, mk.delay, input, ts, yc, sig));
-    step_fits[1].push_back(FitStepModel(mk.order, mk.delay, input, ts, yn, sig));
-    step_fits[2].push_back(FitStepModel(mk.order, mk.delay, input, ts, yo, sig));
-    step_fits[3].push_back(FitStepModel(mk.order, mk.delay, input, ts, yo, sig, robust));
+    step_fits[0].push_back(
+        FitStepModel(mk.order, mk.delay, input, ts, yc, sig));
+    step_fits[1].push_back(
+        FitStepModel(mk.order, mk.delay, input, ts, yn, sig));
+    step_fits[2].push_back(
+        FitStepModel(mk.order, mk.delay, input, ts, yo, sig));
+    step_fits[3].push_back(
+        FitStepModel(mk.order, mk.delay, input, ts, yo, sig, robust));
     for (int c = 0; c < 4; ++c) {
-      PutFit(ctx.metrics, std::string("attitude_") + key + "_" + col[c], step_fits[c].back(),
-             c == 0);
+      PutFit(ctx.metrics, std::string("attitude_") + key + "_" + col[c],
+             step_fits[c].back(), c == 0);
     }
     if (chirp) {
       chirp_fits[0].push_back(FitFrequencyModel(mk.order, mk.delay, fc));
       chirp_fits[1].push_back(FitFrequencyModel(mk.order, mk.delay, fn));
-      PutFit(ctx.metrics, "attitude_" + key + "_chirp_noise_free", chirp_fits[0].back(), true);
-      PutFit(ctx.metrics, "attitude_" + key + "_chirp_noisy", chirp_fits[1].back(), false);
+      PutFit(ctx.metrics, "attitude_" + key + "_chirp_noise_free",
+             chirp_fits[0].back(), true);
+      PutFit(ctx.metrics, "attitude_" + key + "_chirp_noisy",
+             chirp_fits[1].back(), false);
     }
   }
   // table rows: one per model parameter
   for (int m = 0; m < 4; ++m) {
     const ModelKind& mk = kModels[m];
-    std::vector<std::string> names = mk.order == 1 ? std::vector<std::string>{"K", "tau"}
-                                                   : std::vector<std::string>{"K", "wn", "zeta"};
+    std::vector<std::string> names =
+        mk.order == 1 ? std::vector<std::string>{"K", "tau"}
+                      : std::vector<std::string>{"K", "wn", "zeta"};
     if (mk.delay) names.push_back("delay");
     for (const std::string& n : names) {
       auto g4 = [](double v) {
@@ -195,10 +208,14 @@ void RunAttitudePart(RunContext& ctx, Tables& tables) {
             : n == "tau" ? g4(seed.tau1) + " (avg. " + g4(seed.tau1_avg) + ")"
                          : "0";
       } else {
-        s = n == "K" ? "1" : n == "wn" ? FormatDouble(seed.wn) : n == "zeta" ? FormatDouble(seed.zeta) : "0";
+        s = n == "K"      ? "1"
+            : n == "wn"   ? FormatDouble(seed.wn)
+            : n == "zeta" ? FormatDouble(seed.zeta)
+                          : "0";
       }
       std::vector<std::string> row{std::string(mk.label) + " " + n, s};
-      for (int c = 0; c < 4; ++c) row.push_back(Cell(step_fits[c][m], n, c == 0));
+      for (int c = 0; c < 4; ++c)
+        row.push_back(Cell(step_fits[c][m], n, c == 0));
       for (int c = 0; c < 2; ++c) {
         row.push_back(chirp ? Cell(chirp_fits[c][m], n, c == 0) : "-");
       }
@@ -223,15 +240,19 @@ void RunAttitudePart(RunContext& ctx, Tables& tables) {
   ctx.metrics["rms_deg_seed_full_4th_order"] = Rms(y_full, yc);
   ctx.metrics["rms_deg_fit_first_order"] = Rms(y_fit1, yc);
   ctx.metrics["rms_deg_fit_second_order_delay"] = Rms(y_fit2d, yc);
-  ctx.metrics["rms_deg_outliers_plain"] = Rms(StepModel(step_fits[2][0], 1, input, ts), yc);
-  ctx.metrics["rms_deg_outliers_robust"] = Rms(StepModel(step_fits[3][0], 1, input, ts), yc);
+  ctx.metrics["rms_deg_outliers_plain"] =
+      Rms(StepModel(step_fits[2][0], 1, input, ts), yc);
+  ctx.metrics["rms_deg_outliers_robust"] =
+      Rms(StepModel(step_fits[3][0], 1, input, ts), yc);
   char note[256];
-  std::snprintf(note, sizeof(note),
-                "roll steps, RMS model - noise-free data [deg]: seed 4th-order loop %.3f, "
-                "seed 1st order (avg.) %.3f, seed 2nd order %.3f; fitted 1st order %.3f, "
-                "fitted 2nd order + delay %.3f",
-                Rms(y_full, yc), Rms(y_seed1, yc), Rms(y_seed2, yc), Rms(y_fit1, yc),
-                Rms(y_fit2d, yc));
+  std::snprintf(
+      note, sizeof(note),
+      "roll steps, RMS model - noise-free data [deg]: seed 4th-order loop "
+      "%.3f, "
+      "seed 1st order (avg.) %.3f, seed 2nd order %.3f; fitted 1st order %.3f, "
+      "fitted 2nd order + delay %.3f",
+      Rms(y_full, yc), Rms(y_seed1, yc), Rms(y_seed2, yc), Rms(y_fit1, yc),
+      Rms(y_fit2d, yc));
   tables.notes.push_back(note);
 
   // plots: steps, outliers, Bode
@@ -240,7 +261,8 @@ void RunAttitudePart(RunContext& ctx, Tables& tables) {
     sp_t.push_back(rec.t[i]);
     sp_y.push_back(rec.roll_sp[i]);
   }
-  SavePlot({"Roll set-point steps (firmware cascade on the MuJoCo plant)", "t [s]",
+  SavePlot({"Roll set-point steps (firmware cascade on the MuJoCo plant)",
+            "t [s]",
             "roll [deg]",
             {{"set-point", sp_t, sp_y, "lines", 2},
              {"roll (plant)", ts, yc, "lines"},
@@ -250,9 +272,12 @@ void RunAttitudePart(RunContext& ctx, Tables& tables) {
              {"seed: 1st order (avg.)", ts, y_seed1, "lines", 3},
              {"seed: 2nd order", ts, y_seed2, "lines", 3}}},
            ctx.folder.Path("plots/attitude_steps.png"));
-  SavePlot({"Roll steps with outliers: 1st-order fits", "t [s]", "roll [deg]",
+  SavePlot({"Roll steps with outliers: 1st-order fits",
+            "t [s]",
+            "roll [deg]",
             {{"noisy with outliers", ts, yo, "points"},
-             {"plain least squares", ts, StepModel(step_fits[2][0], 1, input, ts), "lines"},
+             {"plain least squares", ts,
+              StepModel(step_fits[2][0], 1, input, ts), "lines"},
              {std::string(LossName(robust.loss)) + " loss", ts,
               StepModel(step_fits[3][0], 1, input, ts), "lines", 2}}},
            ctx.folder.Path("plots/attitude_outliers.png"));
@@ -303,7 +328,8 @@ void RunAttitudePart(RunContext& ctx, Tables& tables) {
     add("seed: 2nd order", 3, [&](double wi, double* db, double* deg) {
       ModelBode(seed2, 2, wi, db, deg);
     });
-    PlotFigure fm{"Roll / roll set-point from the chirp", "f [Hz]", "|G| [dB]", mags};
+    PlotFigure fm{"Roll / roll set-point from the chirp", "f [Hz]", "|G| [dB]",
+                  mags};
     PlotFigure fp{"", "f [Hz]", "phase [deg]", phases};
     fm.logx = fp.logx = true;
     SavePlots({fm, fp}, ctx.folder.Path("plots/attitude_bode.png"));

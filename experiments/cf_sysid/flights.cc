@@ -17,8 +17,8 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 // the drone at `z` with its motors' lag states at hover thrust
-std::unique_ptr<Simulation> MakeFlight(double z, double dt,
-                                       std::shared_ptr<cf::CrazyflieFirmware> fw) {
+std::unique_ptr<Simulation> MakeFlight(
+    double z, double dt, std::shared_ptr<cf::CrazyflieFirmware> fw) {
   cf::SwarmConfig sc;
   sc.drones = {cf::DroneSpec{}};
   sc.drones[0].pos = {0.0, 0.0, z};
@@ -59,10 +59,12 @@ double AttitudeFlightConfig::SetpointAt(double t) const {
   const double tc = t - chirp_start;
   if (len <= 0.0 || tc >= len) return 0.0;
   // linear sweep f0 -> f1 with cosine fades at both ends
-  const double phase = 2.0 * std::numbers::pi *
-                       (chirp_f0 * tc + 0.5 * (chirp_f1 - chirp_f0) * tc * tc / len);
+  const double phase =
+      2.0 * std::numbers::pi *
+      (chirp_f0 * tc + 0.5 * (chirp_f1 - chirp_f0) * tc * tc / len);
   double env = 1.0;
-  if (tc < chirp_taper) env = 0.5 - 0.5 * std::cos(std::numbers::pi * tc / chirp_taper);
+  if (tc < chirp_taper)
+    env = 0.5 - 0.5 * std::cos(std::numbers::pi * tc / chirp_taper);
   if (len - tc < chirp_taper) {
     env = 0.5 - 0.5 * std::cos(std::numbers::pi * (len - tc) / chirp_taper);
   }
@@ -79,9 +81,10 @@ AttitudeRecord RunAttitudeFlight(const AttitudeFlightConfig& cfg) {
   mjData* d = sim->data();
   std::unique_ptr<Recorder> video;
   if (cfg.video != nullptr) {
-    video = std::make_unique<Recorder>(
-        m, cfg.video_path, *cfg.video,
-        std::vector<CameraView>{CameraView::Tracking("cf0", 0.6, 180.0, -10.0)});
+    video =
+        std::make_unique<Recorder>(m, cfg.video_path, *cfg.video,
+                                   std::vector<CameraView>{CameraView::Tracking(
+                                       "cf0", 0.6, 180.0, -10.0)});
   }
   AttitudeRecord r;
   const double weight = cf::kMass * cf::kGravity;
@@ -104,7 +107,8 @@ AttitudeRecord RunAttitudeFlight(const AttitudeFlightConfig& cfg) {
     r.roll_sp.push_back(fw->setpoint().roll_deg);
     if (video && sim->time() <= steps_end + 1e-9) {
       char line[96];
-      std::snprintf(line, sizeof(line), "roll set-point %+.2f deg, roll %+.2f deg",
+      std::snprintf(line, sizeof(line),
+                    "roll set-point %+.2f deg, roll %+.2f deg",
                     r.roll_sp.back(), RollDeg(d));
       video->Observe(m, d, {line});
     }

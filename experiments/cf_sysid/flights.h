@@ -19,16 +19,16 @@
 namespace pg::sysid {
 
 struct AttitudeFlightConfig {
-  double duration = 16.0;   // flight length [s]
-  double step_deg = 3.0;    // roll step amplitude (small: D-kick stays linear)
+  double duration = 16.0;  // flight length [s]
+  double step_deg = 3.0;   // roll step amplitude (small: D-kick stays linear)
   // roll set-point: 0, +step at t1, 0 at t2, -step at t3, 0 at t4 [s]
   std::array<double, 4> step_times{0.5, 2.0, 3.5, 5.0};
-  double chirp_start = 6.5;     // [s]
-  double chirp_tail = 2.5;      // zero set-point after the chirp [s]
-  double chirp_deg = 2.0;       // amplitude
+  double chirp_start = 6.5;               // [s]
+  double chirp_tail = 2.5;                // zero set-point after the chirp [s]
+  double chirp_deg = 2.0;                 // amplitude
   double chirp_f0 = 0.2, chirp_f1 = 5.0;  // [Hz], linear sweep
-  double chirp_taper = 0.5;     // cosine fade in and out [s]
-  double timestep = 0.001;      // physics step [s]
+  double chirp_taper = 0.5;               // cosine fade in and out [s]
+  double timestep = 0.001;                // physics step [s]
   // video of the step part (nullptr: none)
   const VideoOptions* video = nullptr;
   std::string video_path;
@@ -53,16 +53,16 @@ std::shared_ptr<fit::StepInput> StepsFromRecord(const AttitudeRecord& r,
                                                 double t_lo, double t_hi);
 
 struct HoverFlightConfig {
-  double duration = 12.0;       // [s]
+  double duration = 12.0;  // [s]
   double timestep = 0.001;
-  bool positioning_noise = false;  // Lighthouse noise in the firmware loop
+  bool positioning_noise = false;    // Lighthouse noise in the firmware loop
   double positioning_sigma = 0.001;  // [m]
   std::uint64_t seed = 1;
 };
 struct HoverRecord {
-  std::vector<double> t;                // [s], every 10 ms
+  std::vector<double> t;                   // [s], every 10 ms
   std::vector<std::array<double, 4>> pwm;  // motor PWM commands
-  std::vector<double> z;                // [m]
+  std::vector<double> z;                   // [m]
 };
 HoverRecord RunHoverFlight(const HoverFlightConfig& cfg);
 

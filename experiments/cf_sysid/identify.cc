@@ -66,9 +66,11 @@ fit::FitResult FitThrustStand(const fit::StepInput& input,
         lf, abc, tau);
   }
   problem.SetParameterLowerBound(tau, 0, 1e-4);
-  fit::FitResult r = fit::Solve(problem, {{abc, 3, {"a", "b", "c"}}, {tau, 1, {"tau"}}});
+  fit::FitResult r =
+      fit::Solve(problem, {{abc, 3, {"a", "b", "c"}}, {tau, 1, {"tau"}}});
   // back to per-PWM units
-  const double s[3] = {1.0 / (cf::kPwmMax * cf::kPwmMax), 1.0 / cf::kPwmMax, 1.0};
+  const double s[3] = {1.0 / (cf::kPwmMax * cf::kPwmMax), 1.0 / cf::kPwmMax,
+                       1.0};
   for (int i = 0; i < 3; ++i) {
     r.value[i] *= s[i];
     r.stddev[i] *= s[i];
@@ -85,7 +87,9 @@ fit::FitResult FitYawTorque(const std::vector<double>& t,
                             double t_step, double settle_s, double base_pwm,
                             double delta_pwm, const double map_abc[3],
                             double izz) {
-  auto f = [map_abc](double p) { return (map_abc[0] * p + map_abc[1]) * p + map_abc[2]; };
+  auto f = [map_abc](double p) {
+    return (map_abc[0] * p + map_abc[1]) * p + map_abc[2];
+  };
   const std::array<int, 4> spin = cf::MotorSpin();
   const double pwm[4] = {base_pwm + delta_pwm, base_pwm - delta_pwm,
                          base_pwm + delta_pwm, base_pwm - delta_pwm};
@@ -141,11 +145,11 @@ fit::FitResult BoundAndSolve(ceres::Problem& problem, int order,
 }
 
 // one start of a step-model fit
-fit::FitResult FitStepModelFrom(int order, bool free_delay, const double start[4],
-                                const std::shared_ptr<const fit::StepInput>& input,
-                                const std::vector<double>& t,
-                                const std::vector<double>& y, double sigma,
-                                const LossSpec& loss) {
+fit::FitResult FitStepModelFrom(
+    int order, bool free_delay, const double start[4],
+    const std::shared_ptr<const fit::StepInput>& input,
+    const std::vector<double>& t, const std::vector<double>& y, double sigma,
+    const LossSpec& loss) {
   double p1[2] = {start[0], start[1]};
   double p2[3] = {start[0], start[1], start[2]};
   double d[1] = {free_delay ? start[3] : 0.0};
@@ -153,8 +157,9 @@ fit::FitResult FitStepModelFrom(int order, bool free_delay, const double start[4
   ceres::LossFunction* lf = MakeLoss(loss);
   for (size_t i = 0; i < t.size(); ++i) {
     ceres::CostFunction* cost =
-        order == 1 ? fit::FirstOrderStepResidual::Create(input, t[i], y[i], sigma)
-                   : fit::SecondOrderStepResidual::Create(input, t[i], y[i], sigma);
+        order == 1
+            ? fit::FirstOrderStepResidual::Create(input, t[i], y[i], sigma)
+            : fit::SecondOrderStepResidual::Create(input, t[i], y[i], sigma);
     problem.AddResidualBlock(cost, lf, order == 1 ? p1 : p2, d);
   }
   return BoundAndSolve(problem, order, free_delay, p1, p2, d);
@@ -173,7 +178,8 @@ fit::FitResult FitStepModel(int order, bool free_delay,
   if (order == 1) {
     starts = {{1.0, 0.15, 0.0, 0.005}, {1.0, 0.05, 0.0, 0.02}};
   } else {
-    for (const auto& wz : {std::array<double, 2>{8.0, 0.7}, {20.0, 1.5}, {40.0, 0.5}}) {
+    for (const auto& wz :
+         {std::array<double, 2>{8.0, 0.7}, {20.0, 1.5}, {40.0, 0.5}}) {
       for (double d0 : {0.002, 0.01, 0.03}) {
         starts.push_back({1.0, wz[0], wz[1], d0});
         if (!free_delay) break;
@@ -183,7 +189,8 @@ fit::FitResult FitStepModel(int order, bool free_delay,
   fit::FitResult best;
   bool have = false;
   for (const auto& s : starts) {
-    fit::FitResult r = FitStepModelFrom(order, free_delay, s.data(), input, t, y, sigma, loss);
+    fit::FitResult r =
+        FitStepModelFrom(order, free_delay, s.data(), input, t, y, sigma, loss);
     if (!r.failed && (!have || r.final_cost < best.final_cost)) {
       best = r;
       have = true;
@@ -192,11 +199,13 @@ fit::FitResult FitStepModel(int order, bool free_delay,
   return best;
 }
 
-fit::FitResult FitFrequencyModel(int order, bool free_delay,
-                                 const std::vector<fit::FrequencyPoint>& points) {
+fit::FitResult FitFrequencyModel(
+    int order, bool free_delay,
+    const std::vector<fit::FrequencyPoint>& points) {
   fit::FitResult best;
   bool have = false;
-  for (const auto& wz : {std::array<double, 2>{8.0, 0.7}, {20.0, 1.5}, {40.0, 0.5}}) {
+  for (const auto& wz :
+       {std::array<double, 2>{8.0, 0.7}, {20.0, 1.5}, {40.0, 0.5}}) {
     for (double d0 : {0.002, 0.01, 0.03}) {
       double p1[2] = {1.0, 1.0 / wz[0]};
       double p2[3] = {1.0, wz[0], wz[1]};
@@ -204,13 +213,13 @@ fit::FitResult FitFrequencyModel(int order, bool free_delay,
       ceres::Problem problem;
       for (const fit::FrequencyPoint& q : points) {
         if (order == 1) {
-          problem.AddResidualBlock(
-              fit::FirstOrderFrequencyResidual::Create(q.w, q.re, q.im, q.sigma),
-              nullptr, p1, d);
+          problem.AddResidualBlock(fit::FirstOrderFrequencyResidual::Create(
+                                       q.w, q.re, q.im, q.sigma),
+                                   nullptr, p1, d);
         } else {
-          problem.AddResidualBlock(
-              fit::SecondOrderFrequencyResidual::Create(q.w, q.re, q.im, q.sigma),
-              nullptr, p2, d);
+          problem.AddResidualBlock(fit::SecondOrderFrequencyResidual::Create(
+                                       q.w, q.re, q.im, q.sigma),
+                                   nullptr, p2, d);
         }
       }
       fit::FitResult r = BoundAndSolve(problem, order, free_delay, p1, p2, d);

@@ -62,8 +62,8 @@ fit::FitResult FitStepModel(int order, bool free_delay,
                             const LossSpec& loss = {});
 
 // The same models from frequency-response points.
-fit::FitResult FitFrequencyModel(int order, bool free_delay,
-                                 const std::vector<fit::FrequencyPoint>& points);
+fit::FitResult FitFrequencyModel(
+    int order, bool free_delay, const std::vector<fit::FrequencyPoint>& points);
 
 }  // namespace pg::sysid
 

@@ -16,7 +16,8 @@ void Run(RunContext& ctx) {
   const sysid::Maps maps = sysid::RunStandPart(ctx, tables);
   sysid::RunHoverPart(ctx, tables, maps);
   sysid::RunAttitudePart(ctx, tables);
-  ctx.folder.WriteText("sysid_table.md", sysid::TableMarkdown(tables, ctx.params));
+  ctx.folder.WriteText("sysid_table.md",
+                       sysid::TableMarkdown(tables, ctx.params));
 }
 
 }  // namespace

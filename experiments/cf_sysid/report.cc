@@ -98,7 +98,8 @@ std::string Pm(double v, double s) {
 
 std::string Cell(const fit::FitResult& r, const std::string& name, bool scaled,
                  double scale) {
-  return Pm(Get(r, name, false, scaled) * scale, Get(r, name, true, scaled) * scale);
+  return Pm(Get(r, name, false, scaled) * scale,
+            Get(r, name, true, scaled) * scale);
 }
 
 void PutFit(nlohmann::json& metrics, const std::string& key,
@@ -106,9 +107,11 @@ void PutFit(nlohmann::json& metrics, const std::string& key,
   nlohmann::json j;
   for (size_t i = 0; i < r.names.size(); ++i) {
     j["value"][r.names[i]] = r.value[i];
-    j["stddev"][r.names[i]] = scaled ? r.ScaledStddev(static_cast<int>(i)) : r.stddev[i];
+    j["stddev"][r.names[i]] =
+        scaled ? r.ScaledStddev(static_cast<int>(i)) : r.stddev[i];
   }
-  j["stddev_kind"] = scaled ? "a posteriori (covariance x reduced chi2)" : "covariance";
+  j["stddev_kind"] =
+      scaled ? "a posteriori (covariance x reduced chi2)" : "covariance";
   j["reduced_chi2"] = r.reduced_chi2;
   j["converged"] = r.converged;
   j["covariance_ok"] = r.covariance_ok;

@@ -5,7 +5,6 @@
 #define EXPERIMENTS_CF_SYSID_REPORT_H_
 
 #include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
@@ -20,7 +19,8 @@ struct SeedModels {
   double k1 = 5.836 / 5.316, tau1 = 1.0 / 5.316;
   // its averaged form 5.5759 / (s + 5.5759)
   double k1_avg = 1.0, tau1_avg = 1.0 / 5.5759;
-  // second order from rise time and overshoot, wn^2 / (s^2 + 2 zeta wn s + wn^2)
+  // second order from rise time and overshoot, wn^2 / (s^2 + 2 zeta wn s +
+  // wn^2)
   double wn = 6.1058, zeta = 0.6673;
   // the full outer closed loop (4th order), highest power first
   std::vector<double> num{4.286, 430.7, 1071.0, 428.6};

@@ -11,7 +11,8 @@
 namespace pg::sysid {
 namespace {
 
-void ReplaceOnce(std::string& s, const std::string& from, const std::string& to) {
+void ReplaceOnce(std::string& s, const std::string& from,
+                 const std::string& to) {
   const size_t at = s.find(from);
   if (at == std::string::npos) {
     throw Error("StandMjcf: '" + from + "' not found in the Crazyflie MJCF");
@@ -29,7 +30,8 @@ struct Bench {
     model = LoadModelString(StandMjcf(mount, dt), "thrust_stand");
     data.reset(mj_makeData(model.get()));
     for (int k = 0; k < 4; ++k) {
-      act[k] = RequireId(model.get(), mjOBJ_ACTUATOR, cf::MotorName(0, k + 1), "stand");
+      act[k] = RequireId(model.get(), mjOBJ_ACTUATOR, cf::MotorName(0, k + 1),
+                         "stand");
     }
   }
   void Command(const double pwm[4]) {
@@ -45,7 +47,8 @@ struct Bench {
     mj_forward(m, data.get());
   }
   int SensorAdr(const std::string& name) const {
-    return model->sensor_adr[RequireId(model.get(), mjOBJ_SENSOR, name, "stand")];
+    return model
+        ->sensor_adr[RequireId(model.get(), mjOBJ_SENSOR, name, "stand")];
   }
 };
 
@@ -57,15 +60,18 @@ std::string StandMjcf(StandMount mount, double dt) {
   sc.drones[0].pos = {0.0, 0.0, 0.5};
   sc.floor = false;
   sc.timestep = dt;
-  sc.model_name = mount == StandMount::kWeld ? "cf_thrust_stand" : "cf_yaw_bearing";
+  sc.model_name =
+      mount == StandMount::kWeld ? "cf_thrust_stand" : "cf_yaw_bearing";
   std::string xml = cf::CrazyflieMjcf(sc);
   if (mount == StandMount::kWeld) {
     // stiff weld: time constant of the constraint two physics steps
-    ReplaceOnce(xml, "  <actuator>\n",
-                "  <equality>\n    <weld name=\"stand\" body1=\"cf0\" solref=\"" +
-                    std::to_string(2.0 * dt) + " 1\"/>\n  </equality>\n  <actuator>\n");
-    ReplaceOnce(xml, "  <sensor>\n",
-                "  <sensor>\n    <force name=\"stand_force\" site=\"cf0_imu\"/>\n");
+    ReplaceOnce(
+        xml, "  <actuator>\n",
+        "  <equality>\n    <weld name=\"stand\" body1=\"cf0\" solref=\"" +
+            std::to_string(2.0 * dt) + " 1\"/>\n  </equality>\n  <actuator>\n");
+    ReplaceOnce(
+        xml, "  <sensor>\n",
+        "  <sensor>\n    <force name=\"stand_force\" site=\"cf0_imu\"/>\n");
   } else {
     ReplaceOnce(xml, "<freejoint name=\"cf0_root\"/>",
                 "<joint name=\"cf0_yaw\" type=\"hinge\" axis=\"0 0 1\"/>");
@@ -85,7 +91,8 @@ StandRecord RunThrustStand(const ThrustStandConfig& cfg) {
   b.Settle();
   const mjModel* m = b.model.get();
   mjData* d = b.data.get();
-  const auto steps_per_level = static_cast<long>(std::llround(cfg.hold_s / cfg.dt));
+  const auto steps_per_level =
+      static_cast<long>(std::llround(cfg.hold_s / cfg.dt));
   long n = 0;
   for (size_t j = 0; j < cfg.levels.size(); ++j) {
     const double t0 = n * cfg.dt;

@@ -19,7 +19,8 @@ namespace pg::sysid {
 namespace {
 
 LossSpec RobustLoss(const ParamSet& p) {
-  return {LossFromName(p.GetString("fit.robust_loss")), p.GetDouble("fit.robust_scale")};
+  return {LossFromName(p.GetString("fit.robust_loss")),
+          p.GetDouble("fit.robust_scale")};
 }
 
 std::array<double, 3> Map(const fit::FitResult& r) {
@@ -27,7 +28,8 @@ std::array<double, 3> Map(const fit::FitResult& r) {
 }
 
 // modelled stand force of a fit at each t
-std::vector<double> StandModel(const fit::FitResult& r, const fit::StepInput& in,
+std::vector<double> StandModel(const fit::FitResult& r,
+                               const fit::StepInput& in,
                                const std::vector<double>& t) {
   auto shared = std::make_shared<const fit::StepInput>(in);
   const double abc[3] = {r.value[0] * cf::kPwmMax * cf::kPwmMax,
@@ -42,8 +44,9 @@ std::vector<double> StandModel(const fit::FitResult& r, const fit::StepInput& in
   return y;
 }
 
-std::vector<double> Corrupted(const std::vector<double>& v, const fit::NoiseSpec& s,
-                              std::uint64_t seed, const std::string& stream,
+std::vector<double> Corrupted(const std::vector<double>& v,
+                              const fit::NoiseSpec& s, std::uint64_t seed,
+                              const std::string& stream,
                               std::vector<int>* outliers = nullptr) {
   std::vector<double> out = v;
   Rng rng(StreamSeed(seed, stream));
@@ -67,11 +70,13 @@ Maps RunStandPart(RunContext& ctx, Tables& tables) {
   // the same white noise in both corrupted records; outliers on top
   std::vector<int> outliers;
   const auto noisy = Corrupted(rec.value, white, ctx.seed, "stand_force");
-  const auto spikes = Corrupted(rec.value, spiky, ctx.seed, "stand_force", &outliers);
+  const auto spikes =
+      Corrupted(rec.value, spiky, ctx.seed, "stand_force", &outliers);
   const fit::FitResult clean = FitThrustStand(rec.input, rec.t, rec.value, sig);
   const fit::FitResult fn = FitThrustStand(rec.input, rec.t, noisy, sig);
   const fit::FitResult fp = FitThrustStand(rec.input, rec.t, spikes, sig);
-  const fit::FitResult fr = FitThrustStand(rec.input, rec.t, spikes, sig, RobustLoss(p));
+  const fit::FitResult fr =
+      FitThrustStand(rec.input, rec.t, spikes, sig, RobustLoss(p));
   PutFit(ctx.metrics, "thrust_stand_noise_free", clean, true);
   PutFit(ctx.metrics, "thrust_stand_noisy", fn, false);
   PutFit(ctx.metrics, "thrust_stand_outliers_plain", fp, false);
@@ -96,13 +101,14 @@ Maps RunStandPart(RunContext& ctx, Tables& tables) {
         n == "tau" ? "motor lag, recorded tau_eff [s]" : "thrust map " + n;
     char tb[32];
     std::snprintf(tb, sizeof(tb), "%.7g", truth);
-    tables.physical.push_back({label, tb,
-                               Cell(clean, n, true), Cell(fn, n, false),
-                               Cell(fp, n, false), Cell(fr, n, false)});
+    tables.physical.push_back({label, tb, Cell(clean, n, true),
+                               Cell(fn, n, false), Cell(fp, n, false),
+                               Cell(fr, n, false)});
   }
-  tables.physical.push_back({"motor lag tau [s] (Euler-corrected)", FormatDouble(cf::kMotorTau),
-                             tau_cell(clean, true), tau_cell(fn, false),
-                             tau_cell(fp, false), tau_cell(fr, false)});
+  tables.physical.push_back({"motor lag tau [s] (Euler-corrected)",
+                             FormatDouble(cf::kMotorTau), tau_cell(clean, true),
+                             tau_cell(fn, false), tau_cell(fp, false),
+                             tau_cell(fr, false)});
   ctx.metrics["motor_tau_noise_free_s"] = EulerFilterTau(clean.value[3], sc.dt);
   ctx.metrics["motor_tau_noisy_s"] = EulerFilterTau(fn.value[3], sc.dt);
 
@@ -112,18 +118,21 @@ Maps RunStandPart(RunContext& ctx, Tables& tables) {
   const auto m_robust = StandModel(fr, rec.input, rec.t);
   {
     CsvLog log(ctx.folder.Path("thrust_stand.csv"),
-               {"t", "pwm", "force", "force_noisy", "force_outliers", "fit_noise_free",
-                "fit_outliers_plain", "fit_outliers_robust"});
+               {"t", "pwm", "force", "force_noisy", "force_outliers",
+                "fit_noise_free", "fit_outliers_plain", "fit_outliers_robust"});
     for (size_t i = 0; i < rec.t.size(); ++i) {
-      log.Log({rec.t[i], rec.pwm[i], rec.value[i], noisy[i], spikes[i], m_clean[i],
-               m_plain[i], m_robust[i]});
+      log.Log({rec.t[i], rec.pwm[i], rec.value[i], noisy[i], spikes[i],
+               m_clean[i], m_plain[i], m_robust[i]});
     }
   }
   PlotSeries data{"force sensor, noisy", rec.t, noisy, "lines"};
   PlotSeries fit_clean{"fit (noise-free data)", rec.t, m_clean, "lines", 2};
-  PlotFigure f1{"Thrust stand: PWM steps on all four motors", "t [s]", "F_z [N]",
+  PlotFigure f1{"Thrust stand: PWM steps on all four motors",
+                "t [s]",
+                "F_z [N]",
                 {data, fit_clean}};
-  PlotSeries truth_map{"Foerster map (model truth)", {}, {}}, clean_map{"identified, noise-free", {}, {}, "lines", 2},
+  PlotSeries truth_map{"Foerster map (model truth)", {}, {}},
+      clean_map{"identified, noise-free", {}, {}, "lines", 2},
       noisy_map{"identified, noisy", {}, {}, "lines", 3};
   for (double q = 0; q <= cf::kPwmMax; q += 655.35) {
     truth_map.x.push_back(q);
@@ -134,7 +143,10 @@ Maps RunStandPart(RunContext& ctx, Tables& tables) {
     noisy_map.x.push_back(q);
     noisy_map.y.push_back((b[0] * q + b[1]) * q + b[2]);
   }
-  PlotFigure f2{"Thrust map per motor", "PWM", "F [N]", {truth_map, clean_map, noisy_map}};
+  PlotFigure f2{"Thrust map per motor",
+                "PWM",
+                "F [N]",
+                {truth_map, clean_map, noisy_map}};
   SavePlots({f1, f2}, ctx.folder.Path("plots/thrust_stand.png"));
   PlotSeries sp{"noisy with outliers", rec.t, spikes, "points"};
   PlotSeries pl{"plain least squares", rec.t, m_plain, "lines"};
@@ -147,24 +159,31 @@ Maps RunStandPart(RunContext& ctx, Tables& tables) {
   yc.dt = sc.dt;
   const StandRecord yaw = RunYawStand(yc);
   const double gsig = p.GetDouble("noise.gyro_sigma_rad_s");
-  const auto yaw_noisy = Corrupted(yaw.value, {gsig, 0.0, 0.0}, ctx.seed, "gyro");
+  const auto yaw_noisy =
+      Corrupted(yaw.value, {gsig, 0.0, 0.0}, ctx.seed, "gyro");
   const double settle = 0.8;  // > 10 motor time constants
   const auto map_c = Map(clean), map_n = Map(fn);
-  const fit::FitResult kc = FitYawTorque(yaw.t, yaw.value, gsig, yaw.input.times[0], settle,
-                                         yc.base_pwm, yc.delta_pwm, map_c.data(), cf::kIzz);
-  const fit::FitResult kn = FitYawTorque(yaw.t, yaw_noisy, gsig, yaw.input.times[0], settle,
-                                         yc.base_pwm, yc.delta_pwm, map_n.data(), cf::kIzz);
+  const fit::FitResult kc =
+      FitYawTorque(yaw.t, yaw.value, gsig, yaw.input.times[0], settle,
+                   yc.base_pwm, yc.delta_pwm, map_c.data(), cf::kIzz);
+  const fit::FitResult kn =
+      FitYawTorque(yaw.t, yaw_noisy, gsig, yaw.input.times[0], settle,
+                   yc.base_pwm, yc.delta_pwm, map_n.data(), cf::kIzz);
   PutFit(ctx.metrics, "yaw_torque_noise_free", kc, true);
   PutFit(ctx.metrics, "yaw_torque_noisy", kn, false);
-  tables.physical.push_back({"yaw torque THRUST2TORQUE [m]", FormatDouble(cf::kThrustToTorque),
-                             Cell(kc, "kappa", true), Cell(kn, "kappa", false), "-", "-"});
+  tables.physical.push_back(
+      {"yaw torque THRUST2TORQUE [m]", FormatDouble(cf::kThrustToTorque),
+       Cell(kc, "kappa", true), Cell(kn, "kappa", false), "-", "-"});
   {
-    CsvLog log(ctx.folder.Path("yaw_stand.csv"), {"t", "delta_pwm", "yaw_rate", "yaw_rate_noisy"});
+    CsvLog log(ctx.folder.Path("yaw_stand.csv"),
+               {"t", "delta_pwm", "yaw_rate", "yaw_rate_noisy"});
     for (size_t i = 0; i < yaw.t.size(); ++i) {
       log.Log({yaw.t[i], yaw.pwm[i], yaw.value[i], yaw_noisy[i]});
     }
   }
-  SavePlot({"Yaw bearing: differential PWM step", "t [s]", "yaw rate [rad/s]",
+  SavePlot({"Yaw bearing: differential PWM step",
+            "t [s]",
+            "yaw rate [rad/s]",
             {{"gyro z, noisy", yaw.t, yaw_noisy, "lines"},
              {"gyro z", yaw.t, yaw.value, "lines", 2}}},
            ctx.folder.Path("plots/yaw_stand.png"));
@@ -193,7 +212,8 @@ void RunHoverPart(RunContext& ctx, Tables& tables, const Maps& maps) {
     int n = 0;
     for (size_t i = 0; i < r.t.size(); ++i) {
       double f = 0.0;
-      for (double q : r.pwm[i]) f += q > 0 ? (map[0] * q + map[1]) * q + map[2] : 0.0;
+      for (double q : r.pwm[i])
+        f += q > 0 ? (map[0] * q + map[1]) * q + map[2] : 0.0;
       thrust->push_back(f);
       if (r.t[i] <= 0.5 * hc.duration) continue;
       sum += f;
@@ -215,7 +235,8 @@ void RunHoverPart(RunContext& ctx, Tables& tables, const Maps& maps) {
   const auto bc = blocks(clean, maps.clean, &tc);
   const auto bn = blocks(noisy, maps.noisy, &tn);
   if (bc.empty()) {
-    tables.notes.push_back("hover: flight too short for a hover block (need > 1 s)");
+    tables.notes.push_back(
+        "hover: flight too short for a hover block (need > 1 s)");
     return;
   }
   const fit::FitResult mc = FitHoverMass(bc, sigma_of(bc), cf::kGravity);
@@ -223,7 +244,8 @@ void RunHoverPart(RunContext& ctx, Tables& tables, const Maps& maps) {
   PutFit(ctx.metrics, "hover_mass_noise_free", mc, true);
   PutFit(ctx.metrics, "hover_mass_noisy", mn, false);
   tables.physical.push_back({"mass from hover [kg]", FormatDouble(cf::kMass),
-                             Cell(mc, "mass", true), Cell(mn, "mass", false), "-", "-"});
+                             Cell(mc, "mass", true), Cell(mn, "mass", false),
+                             "-", "-"});
   {
     CsvLog log(ctx.folder.Path("hover.csv"),
                {"t", "z", "thrust", "z_noisy", "thrust_noisy"});
@@ -232,11 +254,15 @@ void RunHoverPart(RunContext& ctx, Tables& tables, const Maps& maps) {
     }
   }
   std::vector<double> weight(clean.t.size(), cf::kMass * cf::kGravity);
-  SavePlots({{"Hover at 1 m: total thrust from logged PWM", "t [s]", "thrust [N]",
+  SavePlots({{"Hover at 1 m: total thrust from logged PWM",
+              "t [s]",
+              "thrust [N]",
               {{"positioning noise", noisy.t, tn, "lines"},
                {"noise-free", clean.t, tc, "lines"},
                {"m g (model truth)", clean.t, weight, "lines", 2}}},
-             {"Height", "t [s]", "z [m]",
+             {"Height",
+              "t [s]",
+              "z [m]",
               {{"positioning noise", noisy.t, noisy.z, "lines"},
                {"noise-free", clean.t, clean.z, "lines"}}}},
             ctx.folder.Path("plots/hover.png"));

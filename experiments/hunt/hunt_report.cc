@@ -107,7 +107,8 @@ void HuntLog::SavePlots(
   }
   top.series.push_back({"target", x_[n_], y_[n_], "lines", 2, "black"});
   side.series.push_back({"target", x_[n_], z_[n_], "lines", 2, "black"});
-  persp.series.push_back({"target", x_[n_], y_[n_], z_[n_], "lines", 2, "black"});
+  persp.series.push_back(
+      {"target", x_[n_], y_[n_], z_[n_], "lines", 2, "black"});
   // final vertices as points
   const std::vector<Vec> v =
       world.script().planner().Vertices(world.Position(n_));

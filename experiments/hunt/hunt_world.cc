@@ -150,7 +150,8 @@ HuntWorld::HuntWorld(const HuntSetup& setup) : setup_(setup) {
   script_ = std::make_shared<HuntScript>(setup_, raw);
   sim_->AddController(script_);
   for (auto& f : firmware_) sim_->AddController(f);
-  if (setup.downwash) plant_->AddAero(*sim_, std::make_shared<cf::Downwash>(n + 1));
+  if (setup.downwash)
+    plant_->AddAero(*sim_, std::make_shared<cf::Downwash>(n + 1));
   sim_->Start();
   for (int i = 0; i <= n; ++i) {
     const int j =

@@ -37,8 +37,10 @@ void Declare(ParamSet& p) {
 // design 2 with alpha1 = alpha2 = a for a in {0.03, default, 0.3}: the
 // mean vertex error over time and the encirclement time of each
 void SweepAlphas(RunContext& ctx, const HuntSetup& base) {
-  PlotFigure fig{"Design 2: effect of the look-ahead gains", "t [s]",
-                 "mean vertex error [m]", {}};
+  PlotFigure fig{"Design 2: effect of the look-ahead gains",
+                 "t [s]",
+                 "mean vertex error [m]",
+                 {}};
   nlohmann::json out = nlohmann::json::array();
   for (const double a : {0.03, base.alphas.alpha1, 0.3}) {
     HuntSetup s = base;
@@ -57,7 +59,8 @@ void SweepAlphas(RunContext& ctx, const HuntSetup& base) {
       series.y.push_back(mean);
     }
     const HuntSummary sum = run.Summary();
-    out.push_back({{"alpha", a}, {"encircle_time_s", sum.encircle_time_s},
+    out.push_back({{"alpha", a},
+                   {"encircle_time_s", sum.encircle_time_s},
                    {"final_vertex_error_mean_m", sum.final_error_mean_m}});
     fig.series.push_back(std::move(series));
   }

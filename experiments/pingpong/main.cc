@@ -43,7 +43,8 @@ void Run(RunContext& ctx) {
   ctx.metrics["calibration_focal_error"] = rig.calibration().focal_error;
   ctx.metrics["calibration_principal_error_px"] =
       rig.calibration().principal_error_px;
-  ctx.metrics["calibration_position_error_m"] = rig.calibration().position_error_m;
+  ctx.metrics["calibration_position_error_m"] =
+      rig.calibration().position_error_m;
   const std::vector<ThrowSpec> throws = MakeThrows(setup, ctx.seed);
   std::vector<ThrowResult> results;
   const auto wall0 = std::chrono::steady_clock::now();

@@ -90,8 +90,8 @@ PingpongRig::PingpongRig(const PingpongSetup& setup, GlBackend backend,
     co.width = setup.cam_width;
     co.height = setup.cam_height;
     co.backend = backend;
-    calibration_ =
-        CalibrateCamera(PlacementFromModel(m, d.get(), "cam_main"), Chessboard{}, co);
+    calibration_ = CalibrateCamera(PlacementFromModel(m, d.get(), "cam_main"),
+                                   Chessboard{}, co);
     cam_ = calibration_.camera;
   }
 }

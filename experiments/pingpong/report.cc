@@ -18,7 +18,6 @@ std::string JointLabel(int i) {
   return s;
 }
 
-
 constexpr double kRad2Deg = 180.0 / std::numbers::pi;
 
 double Mean(const std::vector<double>& v) {
@@ -301,8 +300,7 @@ void SavePingpongPlots(const ThrowResult& r, const std::string& predictions_png,
   // joint tracking q1..q4
   std::vector<PlotFigure> figs;
   for (int j = 0; j < 4; ++j) {
-    PlotSeries ref{
-        JointLabel(j + 1) + " reference", {}, {}, "lines", 2};
+    PlotSeries ref{JointLabel(j + 1) + " reference", {}, {}, "lines", 2};
     PlotSeries out{JointLabel(j + 1), {}, {}};
     for (const auto& a : r.arm) {
       ref.x.push_back(a.t);

@@ -36,7 +36,7 @@ struct PingpongSetup {
   // camera cam_main, rendered and processed at every frame
   int cam_width = 640, cam_height = 400;
   double cam_fps = 165.0;
-  double noise_sigma = 2.0;             // DN of sensor noise per pixel
+  double noise_sigma = 2.0;  // DN of sensor noise per pixel
   // calibrate cam_main on rendered chessboard views and map detections
   // through the calibration (false: the MJCF camera's exact intrinsics)
   bool calibrate = true;

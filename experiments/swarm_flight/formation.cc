@@ -10,7 +10,8 @@
 namespace pg {
 
 std::vector<Vec3> FloorGrid(int n, double spacing) {
-  const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  const int cols =
+      static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
   const int rows = (n + cols - 1) / cols;
   std::vector<Vec3> out;
   for (int i = 0; i < n; ++i) {
@@ -31,7 +32,8 @@ Formation::Formation(const FormationSpec& spec) : spec_(spec) {
     throw Error("formation: unknown pattern '" + spec.pattern +
                 "'; valid: circle, grid");
   }
-  radius_ = spec.radius > 0 ? spec.radius : std::max(0.6, SafeRadius(spec.n, spec.min_gap));
+  radius_ = spec.radius > 0 ? spec.radius
+                            : std::max(0.6, SafeRadius(spec.n, spec.min_gap));
   slot_.resize(spec.n);
   std::iota(slot_.begin(), slot_.end(), 0);
   if (spec.pattern == "circle" && spec.n > 1) {
@@ -57,7 +59,8 @@ Vec3 Formation::Slot(int k, double tau) const {
   }
   Vec3 p = FloorGrid(spec_.n, spec_.spacing)[k];
   // sway amplitude and period give a peak speed of `speed`
-  const double period = 2 * std::numbers::pi * spec_.sway / std::max(1e-6, spec_.speed);
+  const double period =
+      2 * std::numbers::pi * spec_.sway / std::max(1e-6, spec_.speed);
   p[1] += spec_.sway * std::sin(2 * std::numbers::pi * tau / period);
   p[2] = spec_.height;
   return p;

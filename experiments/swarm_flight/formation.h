@@ -14,12 +14,12 @@ using Vec3 = std::array<double, 3>;
 struct FormationSpec {
   std::string pattern = "circle";  // "circle" (rotating ring) or "grid"
   int n = 4;
-  double height = 0.8;        // m
-  double radius = 0.0;        // m, circle; 0 picks the smallest safe one
-  double spacing = 0.6;       // m, floor grid and "grid" pattern
-  double speed = 0.25;        // m/s, speed of the moving pattern
-  double sway = 0.4;          // m, amplitude of the grid's sideways sway
-  double min_gap = 0.35;      // m, wanted distance between neighbours
+  double height = 0.8;    // m
+  double radius = 0.0;    // m, circle; 0 picks the smallest safe one
+  double spacing = 0.6;   // m, floor grid and "grid" pattern
+  double speed = 0.25;    // m/s, speed of the moving pattern
+  double sway = 0.4;      // m, amplitude of the grid's sideways sway
+  double min_gap = 0.35;  // m, wanted distance between neighbours
 };
 
 // Floor positions on a square grid centred on the origin, z = 0.

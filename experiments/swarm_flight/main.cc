@@ -28,7 +28,8 @@ std::vector<std::string> Columns(int n) {
   std::vector<std::string> c = {"t"};
   for (int i = 0; i < n; ++i) {
     const std::string d = "cf" + std::to_string(i) + "_";
-    for (const char* s : {"x", "y", "z", "ref_x", "ref_y", "ref_z", "roll", "pitch"}) {
+    for (const char* s :
+         {"x", "y", "z", "ref_x", "ref_y", "ref_z", "roll", "pitch"}) {
       c.push_back(d + s);
     }
   }
@@ -105,8 +106,9 @@ void Run(RunContext& ctx) {
       if (t > plan.takeoff_s) {
         for (int i = 0; i < n; ++i) {
           for (int j = i + 1; j < n; ++j) {
-            sep = std::min(sep, std::hypot(pos[i][0] - pos[j][0], pos[i][1] - pos[j][1],
-                                           pos[i][2] - pos[j][2]));
+            sep = std::min(
+                sep, std::hypot(pos[i][0] - pos[j][0], pos[i][1] - pos[j][1],
+                                pos[i][2] - pos[j][2]));
           }
         }
         min_sep = std::min(min_sep, sep);
@@ -128,12 +130,14 @@ void Run(RunContext& ctx) {
   log.Close();
   if (video) video->Close();
   const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
+          .count();
 
   bool landed = true;
   for (int i = 0; i < n; ++i) landed = landed && flight.Position(i)[2] < 0.05;
   ctx.metrics["drones"] = n;
-  ctx.metrics["tracking_rmse_m"] = err_samples ? std::sqrt(sq_err / err_samples) : NAN;
+  ctx.metrics["tracking_rmse_m"] =
+      err_samples ? std::sqrt(sq_err / err_samples) : NAN;
   ctx.metrics["max_tilt_deg"] = max_tilt;
   ctx.metrics["min_separation_m"] = std::isinf(min_sep) ? NAN : min_sep;
   ctx.metrics["collisions"] = collisions;
@@ -141,8 +145,8 @@ void Run(RunContext& ctx) {
   ctx.metrics["formation_radius_m"] = flight.formation().radius();
   ctx.metrics["simulated_s"] = sim.time();
   ctx.folder.Log("swarm_flight: " + std::to_string(n) + " drones, " +
-                 FormatDouble(sim.time() / wall) + "x real time (with video: " +
-                 (video ? "yes" : "no") + ")");
+                 FormatDouble(sim.time() / wall) +
+                 "x real time (with video: " + (video ? "yes" : "no") + ")");
 
   // plots: top view, heights, tracking error and separation
   PlotFigure top{"Top view", "x [m]", "y [m]", {}, true};
@@ -154,9 +158,13 @@ void Run(RunContext& ctx) {
   }
   SavePlot(top, ctx.folder.Path("plots/top_view.png"));
   SavePlots({height,
-             {"Tracking error (formation phase, RMS over drones)", "t [s]", "[m]",
+             {"Tracking error (formation phase, RMS over drones)",
+              "t [s]",
+              "[m]",
               {{"RMS error", t_log, err_log}}},
-             {"Minimum pairwise separation", "t [s]", "[m]",
+             {"Minimum pairwise separation",
+              "t [s]",
+              "[m]",
               {{"min distance", t_log, sep_log}}}},
             ctx.folder.Path("plots/height_error_separation.png"));
 }

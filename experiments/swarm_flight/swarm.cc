@@ -3,28 +3,33 @@
 #include <cmath>
 
 #include "controllers/crazyflie/aero.h"
-#include "src/sim/free_body.h"
 #include "src/sim/fault_injection.h"
+#include "src/sim/free_body.h"
 #include "src/sim/model.h"
 
 namespace pg {
 
 void DeclareSwarmParams(ParamSet& p) {
   p.AddInt("swarm.n", 4, "number of Crazyflies", 1, 256);
-  p.AddDouble("swarm.mass", 0.027, "mass per drone, kg (decks add mass)", 0.02, 0.05);
+  p.AddDouble("swarm.mass", 0.027, "mass per drone, kg (decks add mass)", 0.02,
+              0.05);
   p.AddChoice("formation.pattern", "circle", {"circle", "grid"},
               "circle: rotating ring; grid: swaying grid");
   p.AddDouble("formation.height", 0.8, "flight height, m", 0.2, 5.0);
-  p.AddDouble("formation.radius", 0.0, "ring radius, m (0: smallest safe)", 0.0, 20.0);
+  p.AddDouble("formation.radius", 0.0, "ring radius, m (0: smallest safe)", 0.0,
+              20.0);
   p.AddDouble("formation.spacing", 0.6, "grid spacing, m", 0.2, 5.0);
-  p.AddDouble("formation.speed", 0.25, "speed along the moving pattern, m/s", 0.0, 1.0);
+  p.AddDouble("formation.speed", 0.25, "speed along the moving pattern, m/s",
+              0.0, 1.0);
   p.AddDouble("schedule.takeoff_s", 2.0, "take-off duration, s", 0.5, 10.0);
-  p.AddDouble("schedule.move_s", 0.0,
-              "transfer to the formation, s (0: longest path at 0.5 m/s, >= 2 s)",
-              0.0, 60.0);
+  p.AddDouble(
+      "schedule.move_s", 0.0,
+      "transfer to the formation, s (0: longest path at 0.5 m/s, >= 2 s)", 0.0,
+      60.0);
   p.AddDouble("schedule.land_s", 2.5, "landing duration, s", 0.5, 10.0);
   p.AddBool("positioning.noise", true, "noise on the positioning fixes");
-  p.AddDouble("positioning.std_m", 0.001, "positioning noise, m (1 sigma)", 0.0, 0.1);
+  p.AddDouble("positioning.std_m", 0.001, "positioning noise, m (1 sigma)", 0.0,
+              0.1);
   p.AddDouble("radio.latency_s", 0.0, "one-way radio latency, s", 0.0, 0.5);
   p.AddDouble("radio.loss", 0.0, "packet loss probability", 0.0, 1.0);
   p.AddBool("aero.rotor_drag", false, "rotor/body drag (Foerster eq. 4.2)");
@@ -111,7 +116,8 @@ double TransferTime(const SwarmSetup& s, const Formation& f) {
   double longest = 0;
   for (int i = 0; i < s.formation.n; ++i) {
     const Vec3 p = f.Target(i, 0.0);
-    longest = std::max(longest, std::hypot(p[0] - floor[i][0], p[1] - floor[i][1]));
+    longest =
+        std::max(longest, std::hypot(p[0] - floor[i][0], p[1] - floor[i][1]));
   }
   return std::max(2.0, longest / 0.5);
 }
@@ -149,7 +155,8 @@ SwarmFlight::SwarmFlight(const SwarmSetup& setup)
     plant_->Configure(fc);
     fc.positioning.noise = setup.positioning_noise;
     fc.positioning.noise_std_m = setup.positioning_std;
-    fc.positioning.seed = StreamSeed(setup.seed, "positioning/" + std::to_string(i));
+    fc.positioning.seed =
+        StreamSeed(setup.seed, "positioning/" + std::to_string(i));
     fc.radio.latency_s = setup.radio_latency;
     fc.radio.loss = setup.radio_loss;
     fc.radio.seed = StreamSeed(setup.seed, "radio/" + std::to_string(i));
@@ -159,15 +166,19 @@ SwarmFlight::SwarmFlight(const SwarmSetup& setup)
   script_ = std::make_shared<SwarmScript>(setup_, formation_, raw);
   sim_->AddController(script_);
   for (auto& f : firmware_) sim_->AddController(f);
-  if (setup.rotor_drag) plant_->AddAero(*sim_, std::make_shared<cf::RotorDrag>(n));
-  if (setup.ground_effect) plant_->AddAero(*sim_, std::make_shared<cf::GroundEffect>(n));
+  if (setup.rotor_drag)
+    plant_->AddAero(*sim_, std::make_shared<cf::RotorDrag>(n));
+  if (setup.ground_effect)
+    plant_->AddAero(*sim_, std::make_shared<cf::GroundEffect>(n));
   if (setup.downwash) plant_->AddAero(*sim_, std::make_shared<cf::Downwash>(n));
   if (setup.debug_nan_at >= 0) {
-    sim_->AddForceModel(std::make_shared<NanForceInjection>(setup.debug_nan_at));
+    sim_->AddForceModel(
+        std::make_shared<NanForceInjection>(setup.debug_nan_at));
   }
   sim_->Start();
   for (int i = 0; i < n; ++i) {
-    const int j = RequireId(model.get(), mjOBJ_JOINT, cf::DroneName(i) + "_root", "swarm");
+    const int j = RequireId(model.get(), mjOBJ_JOINT,
+                            cf::DroneName(i) + "_root", "swarm");
     qpos_.push_back(model->jnt_qposadr[j]);
     body_.push_back(model->jnt_bodyid[j]);
   }

@@ -17,14 +17,14 @@
 namespace pg {
 
 struct SwarmSetup {
-  double debug_nan_at = -1;    // s; >= 0 injects a NaN force (tests)
+  double debug_nan_at = -1;  // s; >= 0 injects a NaN force (tests)
   FormationSpec formation;
-  double mass = 0.027;         // kg per drone
-  double timestep = 0.001;     // s (the firmware's 1 kHz tick)
-  double takeoff_s = 2.0;      // take-off duration
-  double move_s = 0.0;         // floor-to-formation transfer (0: automatic)
-  double land_s = 2.5;         // landing duration
-  double duration = 14.0;      // whole run, s
+  double mass = 0.027;      // kg per drone
+  double timestep = 0.001;  // s (the firmware's 1 kHz tick)
+  double takeoff_s = 2.0;   // take-off duration
+  double move_s = 0.0;      // floor-to-formation transfer (0: automatic)
+  double land_s = 2.5;      // landing duration
+  double duration = 14.0;   // whole run, s
   bool positioning_noise = true;
   double positioning_std = 0.001;  // m
   double radio_latency = 0.0;      // s

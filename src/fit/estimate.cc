@@ -66,7 +66,8 @@ FitResult Solve(ceres::Problem& problem, const std::vector<Block>& blocks,
   so.gradient_tolerance = options.gradient_tolerance;
   so.parameter_tolerance = options.parameter_tolerance;
   so.minimizer_progress_to_stdout = options.verbose;
-  so.logging_type = options.verbose ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
+  so.logging_type =
+      options.verbose ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
   // one thread: results must not depend on scheduling
   so.num_threads = 1;
   ceres::Solver::Summary summary;

@@ -37,8 +37,8 @@ struct FitResult {
   bool covariance_ok = false;  // Covariance::Compute succeeded
   int iterations = 0;
   int num_residuals = 0;
-  int num_parameters = 0;      // free (non-constant) parameters
-  double final_cost = 0.0;     // 0.5 * sum of squared (robustified) residuals
+  int num_parameters = 0;   // free (non-constant) parameters
+  double final_cost = 0.0;  // 0.5 * sum of squared (robustified) residuals
   // final_cost * 2 / (residuals - parameters): about 1 when the sigmas
   // given to the residuals are right and the model fits
   double reduced_chi2 = 0.0;

@@ -8,8 +8,8 @@
 namespace pg::fit {
 
 struct FrequencyPoint {
-  double w = 0.0;      // rad/s
-  double re = 0.0;     // G(jw) = re + j im [output unit / input unit]
+  double w = 0.0;   // rad/s
+  double re = 0.0;  // G(jw) = re + j im [output unit / input unit]
   double im = 0.0;
   double sigma = 0.0;  // standard deviation of re and of im
   double Magnitude() const;

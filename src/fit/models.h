@@ -45,7 +45,8 @@ T SecondOrderUnitStep(const T& t, const T& wn, const T& zeta) {
     // (cosh and sinh overflow for large wn t)
     const T wh = sqrt(-q);
     const T slow = exp((wh - sigma) * t), fast = exp(-(wh + sigma) * t);
-    return T(1.0) - (T(0.5) * (slow + fast) + sigma * (slow - fast) / (T(2.0) * wh));
+    return T(1.0) -
+           (T(0.5) * (slow + fast) + sigma * (slow - fast) / (T(2.0) * wh));
   }
   // critically damped: the limits of both forms, first order in q
   const T c = T(1.0) - q * t * t / T(2.0);
@@ -89,7 +90,8 @@ void SecondOrderFrequency(double w, const T& k, const T& wn, const T& zeta,
 // Percent overshoot for zeta < 1 (0 otherwise).
 inline double SecondOrderOvershootPct(double zeta) {
   if (zeta >= 1.0) return 0.0;
-  return 100.0 * std::exp(-zeta * std::numbers::pi / std::sqrt(1.0 - zeta * zeta));
+  return 100.0 *
+         std::exp(-zeta * std::numbers::pi / std::sqrt(1.0 - zeta * zeta));
 }
 
 }  // namespace pg::fit

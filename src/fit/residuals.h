@@ -84,8 +84,8 @@ struct QuadraticResidual {
 // a piecewise-constant input that was at u0 since long before (superposition
 // of step responses). Blocks {K, tau} and {d}.
 struct FirstOrderStepResidual {
-  FirstOrderStepResidual(std::shared_ptr<const StepInput> u, double t,
-                         double y, double sigma)
+  FirstOrderStepResidual(std::shared_ptr<const StepInput> u, double t, double y,
+                         double sigma)
       : u_(std::move(u)), t_(t), y_(y), sigma_(sigma) {}
   template <typename T>
   bool operator()(const T* p, const T* d, T* r) const {
@@ -183,7 +183,8 @@ struct FirstOrderFrequencyResidual {
   }
   static ceres::CostFunction* Create(double w, double re, double im,
                                      double sigma) {
-    return new ceres::AutoDiffCostFunction<FirstOrderFrequencyResidual, 2, 2, 1>(
+    return new ceres::AutoDiffCostFunction<FirstOrderFrequencyResidual, 2, 2,
+                                           1>(
         new FirstOrderFrequencyResidual(w, re, im, sigma));
   }
 
@@ -205,7 +206,8 @@ struct SecondOrderFrequencyResidual {
   }
   static ceres::CostFunction* Create(double w, double re, double im,
                                      double sigma) {
-    return new ceres::AutoDiffCostFunction<SecondOrderFrequencyResidual, 2, 3, 1>(
+    return new ceres::AutoDiffCostFunction<SecondOrderFrequencyResidual, 2, 3,
+                                           1>(
         new SecondOrderFrequencyResidual(w, re, im, sigma));
   }
 

@@ -90,8 +90,8 @@ CsvTable ReadCsv(const std::string& path) {
       row.push_back(v);
     }
     if (row.size() != table.columns.size()) {
-      throw Error("CSV '" + path + "' line " + std::to_string(lineno) +
-                  ": " + std::to_string(row.size()) + " cells for " +
+      throw Error("CSV '" + path + "' line " + std::to_string(lineno) + ": " +
+                  std::to_string(row.size()) + " cells for " +
                   std::to_string(table.columns.size()) + " columns");
     }
     table.rows.push_back(std::move(row));

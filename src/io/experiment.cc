@@ -1,7 +1,6 @@
 #include "src/io/experiment.h"
 
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 
 #include "src/io/interrupt.h"
@@ -11,13 +10,13 @@ namespace pg {
 
 void DeclareCommonParams(ParamSet& params, double default_duration) {
   params.AddInt("run.seed", 1, "seed of every random stream", 0);
-  params.AddDouble("run.duration", default_duration,
-                   "simulated time to run, s", 0.0, 1e6);
+  params.AddDouble("run.duration", default_duration, "simulated time to run, s",
+                   0.0, 1e6);
   params.AddBool("video.enabled", true, "record MP4 video");
   params.AddInt("video.width", 640, "video frame width, px", 16, 4096);
   params.AddInt("video.height", 480, "video frame height, px", 16, 4096);
-  params.AddDouble("video.fps", 30.0, "video frames per simulated second",
-                   1.0, 1000.0);
+  params.AddDouble("video.fps", 30.0, "video frames per simulated second", 1.0,
+                   1000.0);
   params.AddBool("video.shadows", true, "render shadows");
   params.AddInt("video.msaa", 0, "multisamples (0 is about twice as fast)", 0,
                 16);
@@ -25,7 +24,8 @@ void DeclareCommonParams(ParamSet& params, double default_duration) {
   params.AddChoice("render.backend", "osmesa", {"osmesa", "egl"},
                    "offscreen GL backend");
   params.AddDouble("debug.nan_at_s", -1.0,
-                   "inject a NaN force from this time on, s (< 0: off; tests divergence handling)");
+                   "inject a NaN force from this time on, s (< 0: off; tests "
+                   "divergence handling)");
 }
 
 int RunExperiment(int argc, char** argv, const ExperimentSpec& spec,
@@ -68,9 +68,11 @@ int RunExperiment(int argc, char** argv, const ExperimentSpec& spec,
   try {
     if (!config.empty()) params.LoadToml(config);
     for (const auto& s : sets) params.SetAssignment(s, "--set");
-    if (seed >= 0) params.SetFromText("run.seed", std::to_string(seed), "--seed");
+    if (seed >= 0)
+      params.SetFromText("run.seed", std::to_string(seed), "--seed");
     if (duration >= 0) {
-      params.SetFromText("run.duration", std::to_string(duration), "--duration");
+      params.SetFromText("run.duration", std::to_string(duration),
+                         "--duration");
     }
     if (no_video) params.SetFromText("video.enabled", "false", "--no-video");
   } catch (const Error& e) {

@@ -5,10 +5,9 @@
 #ifndef PG_IO_EXPERIMENT_H_
 #define PG_IO_EXPERIMENT_H_
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "src/io/params.h"

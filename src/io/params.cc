@@ -15,11 +15,16 @@ namespace {
 
 const char* TypeName(const ParamSet::Value& v) {
   switch (v.index()) {
-    case 0: return "bool";
-    case 1: return "integer";
-    case 2: return "number";
-    case 3: return "string";
-    default: return "vector";
+    case 0:
+      return "bool";
+    case 1:
+      return "integer";
+    case 2:
+      return "number";
+    case 3:
+      return "string";
+    default:
+      return "vector";
   }
 }
 
@@ -67,10 +72,14 @@ std::string JoinKeys(const std::vector<std::string>& keys) {
 
 std::string ValueToText(const ParamSet::Value& v) {
   switch (v.index()) {
-    case 0: return std::get<bool>(v) ? "true" : "false";
-    case 1: return std::to_string(std::get<std::int64_t>(v));
-    case 2: return TomlDouble(std::get<double>(v));
-    case 3: return Quote(std::get<std::string>(v));
+    case 0:
+      return std::get<bool>(v) ? "true" : "false";
+    case 1:
+      return std::to_string(std::get<std::int64_t>(v));
+    case 2:
+      return TomlDouble(std::get<double>(v));
+    case 3:
+      return Quote(std::get<std::string>(v));
     default: {
       std::string s = "[";
       const auto& vec = std::get<std::vector<double>>(v);
@@ -131,8 +140,8 @@ void ParamSet::AddVector(const std::string& key, const std::vector<double>& def,
 const ParamSet::Param& ParamSet::Find(const std::string& key) const {
   auto it = params_.find(key);
   if (it == params_.end()) {
-    throw Error("unknown parameter '" + key + "'; valid keys: " +
-                JoinKeys(Keys()));
+    throw Error("unknown parameter '" + key +
+                "'; valid keys: " + JoinKeys(Keys()));
   }
   return it->second;
 }
@@ -141,8 +150,8 @@ ParamSet::Param& ParamSet::FindForSet(const std::string& key,
                                       const std::string& source) {
   auto it = params_.find(key);
   if (it == params_.end()) {
-    throw Error(source + ": unknown parameter '" + key + "'; valid keys: " +
-                JoinKeys(Keys()));
+    throw Error(source + ": unknown parameter '" + key +
+                "'; valid keys: " + JoinKeys(Keys()));
   }
   return it->second;
 }
@@ -192,11 +201,13 @@ void ParamSet::Assign(const std::string& key, Param& p, Value v,
     const auto& want = std::get<std::vector<double>>(p.def);
     const auto& got = std::get<std::vector<double>>(v);
     if (got.size() != want.size()) {
-      throw Error(where + ": '" + shown + "' has " + std::to_string(got.size()) +
-                  " numbers, expected " + std::to_string(want.size()));
+      throw Error(where + ": '" + shown + "' has " +
+                  std::to_string(got.size()) + " numbers, expected " +
+                  std::to_string(want.size()));
     }
     for (double x : got) {
-      if (!std::isfinite(x)) throw Error(where + ": '" + shown + "' is not finite");
+      if (!std::isfinite(x))
+        throw Error(where + ": '" + shown + "' is not finite");
     }
   }
   p.value = std::move(v);
@@ -219,13 +230,15 @@ void ParamSet::SetFromText(const std::string& key, const std::string& text,
       break;
     case 1: {
       std::int64_t i = 0;
-      if (!ParseInt(text, &i)) throw Error(where + ": '" + text + "' is not an integer");
+      if (!ParseInt(text, &i))
+        throw Error(where + ": '" + text + "' is not an integer");
       v = i;
       break;
     }
     case 2: {
       double x = 0;
-      if (!ParseDouble(text, &x)) throw Error(where + ": '" + text + "' is not a number");
+      if (!ParseDouble(text, &x))
+        throw Error(where + ": '" + text + "' is not a number");
       v = x;
       break;
     }
@@ -280,8 +293,8 @@ void ParamSet::LoadToml(const std::string& path) {
     root = toml::parse_file(path);
   } catch (const toml::parse_error& e) {
     std::ostringstream msg;
-    msg << "config file '" << path << "' line " << e.source().begin.line
-        << ": " << e.description();
+    msg << "config file '" << path << "' line " << e.source().begin.line << ": "
+        << e.description();
     throw Error(msg.str());
   }
   // flatten nested tables into dotted keys
@@ -340,8 +353,10 @@ std::string ParamSet::ToToml() const {
       tables;
   for (const auto& [key, p] : params_) {
     const auto dot = key.rfind('.');
-    const std::string table = dot == std::string::npos ? "" : key.substr(0, dot);
-    const std::string leaf = dot == std::string::npos ? key : key.substr(dot + 1);
+    const std::string table =
+        dot == std::string::npos ? "" : key.substr(0, dot);
+    const std::string leaf =
+        dot == std::string::npos ? key : key.substr(dot + 1);
     tables[table].emplace_back(leaf, &p);
   }
   std::ostringstream out;
@@ -359,8 +374,8 @@ std::string ParamSet::ToToml() const {
 std::string ParamSet::HelpText() const {
   std::ostringstream out;
   for (const auto& [key, p] : params_) {
-    out << "  " << key << " (" << TypeName(p.def)
-        << ", default " << ValueToText(p.def) << ")";
+    out << "  " << key << " (" << TypeName(p.def) << ", default "
+        << ValueToText(p.def) << ")";
     if (!p.choices.empty()) out << " one of {" << JoinKeys(p.choices) << "}";
     if (std::isfinite(p.lo) || std::isfinite(p.hi)) {
       if (p.value.index() == 1 || p.value.index() == 2) {

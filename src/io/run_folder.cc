@@ -18,8 +18,8 @@ RunFolder::RunFolder(const std::string& dir) : dir_(dir) {
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec || !fs::is_directory(dir_)) {
-    throw Error("cannot create output folder '" + dir_ + "': " +
-                (ec ? ec.message() : "not a directory"));
+    throw Error("cannot create output folder '" + dir_ +
+                "': " + (ec ? ec.message() : "not a directory"));
   }
   // prove that a file can be created, written and removed
   const std::string probe = (fs::path(dir_) / ".write_probe").string();
@@ -27,8 +27,8 @@ RunFolder::RunFolder(const std::string& dir) : dir_(dir) {
     std::ofstream out(probe);
     out << "probe";
     if (!out) {
-      throw Error("output folder '" + dir_ + "' is not writable: " +
-                  std::strerror(errno));
+      throw Error("output folder '" + dir_ +
+                  "' is not writable: " + std::strerror(errno));
     }
   }
   std::remove(probe.c_str());

@@ -5,7 +5,6 @@
 #define PG_IO_RUN_FOLDER_H_
 
 #include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 

@@ -79,8 +79,8 @@ AttitudeChain ComputeAttitudeChain(const AttitudeChainParams& params) {
   const TransferFunction plant(Eigen::VectorXd::Constant(1, params.plant_gain),
                                Eigen::Vector2d(1.0, 0.0));
   const TransferFunction one = TransferFunction::Gain(1.0);
-  c.rate_pid = TransferFunction::Pid(params.rate.kp, params.rate.ki,
-                                     params.rate.kd);
+  c.rate_pid =
+      TransferFunction::Pid(params.rate.kp, params.rate.ki, params.rate.kd);
   c.attitude_pid = TransferFunction::Pid(params.attitude.kp, params.attitude.ki,
                                          params.attitude.kd);
   c.inner_closed_loop = Feedback(Series(c.rate_pid, plant), one).Normalized();
@@ -122,14 +122,14 @@ AttitudeChain ComputeAttitudeChain(const AttitudeChainParams& params) {
     c.zeta = Round4(c.zeta);
   }
   const double wn2 = c.wn * c.wn;
-  c.second_design_tf = TransferFunction(Eigen::VectorXd::Constant(1, wn2),
-                                        Eigen::Vector3d(1.0, 2.0 * c.zeta * c.wn, wn2));
+  c.second_design_tf =
+      TransferFunction(Eigen::VectorXd::Constant(1, wn2),
+                       Eigen::Vector3d(1.0, 2.0 * c.zeta * c.wn, wn2));
   c.second_design_canonical =
       WithRateOutput(ControllableCanonical(c.second_design_tf));
   // coordinates (phi, phidot) = C x
-  c.second_design_output =
-      Similarity(c.second_design_canonical,
-                 c.second_design_canonical.c.inverse());
+  c.second_design_output = Similarity(c.second_design_canonical,
+                                      c.second_design_canonical.c.inverse());
   c.second_design_output.c = Eigen::MatrixXd::Identity(2, 2);
   // translational models and their discretisations
   c.six_state = SixStateModel(c.first_avg, c.first_avg, params.gravity);

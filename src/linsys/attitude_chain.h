@@ -14,7 +14,6 @@
 #define PG_LINSYS_ATTITUDE_CHAIN_H_
 
 #include <Eigen/Dense>
-
 #include <vector>
 
 #include "src/linsys/riccati.h"
@@ -35,14 +34,14 @@ struct PidGains {
 };
 
 struct AttitudeChainParams {
-  PidGains rate{250.0, 500.0, 2.5, 33.3};    // firmware roll/pitch rate PID
-  PidGains attitude{6.0, 3.0, 0.0, 20.0};    // firmware roll/pitch angle PID
+  PidGains rate{250.0, 500.0, 2.5, 33.3};  // firmware roll/pitch rate PID
+  PidGains attitude{6.0, 3.0, 0.0, 20.0};  // firmware roll/pitch angle PID
   double plant_gain = 1.0;  // rate = plant_gain / s * u (seed: 1)
   double gravity = 9.81;    // m/s^2 (the seed's 0.001665 needs 9.81)
   double dt = 0.01;         // s, ZOH sample time
   // LQR weights on x = (x, y, xdot, ydot, phi, theta), u = (u_phi, u_theta)
-  Eigen::VectorXd q_diag = (Eigen::VectorXd(6) << 1, 1, 1, 1, 0.01, 0.01)
-                               .finished();
+  Eigen::VectorXd q_diag =
+      (Eigen::VectorXd(6) << 1, 1, 1, 1, 0.01, 0.01).finished();
   Eigen::VectorXd r_diag = Eigen::Vector2d(0.01, 0.01);
   // Reproduce the seed's hand-carried rounding in the second-order design:
   // rise time and overshoot rounded to the 4 decimals MATLAB printed, and
@@ -58,25 +57,25 @@ struct AttitudeChain {
   TransferFunction inner_closed_loop = rate_pid;  // rate / rate set-point
   TransferFunction outer_closed_loop = rate_pid;  // angle / angle set-point
   std::vector<std::complex<double>> inner_poles, outer_poles;
-  StateSpace outer_ss;      // controllable canonical form of the outer loop
-  Eigen::VectorXd hsv;      // Hankel singular values of angle / set-point
+  StateSpace outer_ss;  // controllable canonical form of the outer loop
+  Eigen::VectorXd hsv;  // Hankel singular values of angle / set-point
   // first order: balanced truncation to 1 state
-  StateSpace first_balanced;        // 1 state, the seed's "A, B, C"
+  StateSpace first_balanced;             // 1 state, the seed's "A, B, C"
   TransferFunction first_tf = rate_pid;  // b / (s + a)
-  double first_a = 0.0;             // phi' = -first_a phi + first_b u
+  double first_a = 0.0;                  // phi' = -first_a phi + first_b u
   double first_b = 0.0;
-  double first_avg = 0.0;           // (first_a + first_b) / 2
-  StateSpace first_match_dc;        // residualised alternative (DC gain 1)
+  double first_avg = 0.0;     // (first_a + first_b) / 2
+  StateSpace first_match_dc;  // residualised alternative (DC gain 1)
   // second order: balanced truncation of the 2-output (angle, rate) system
   Eigen::VectorXd hsv_angle_rate;
-  StateSpace second_balanced;       // 2 states, outputs (angle, rate)
+  StateSpace second_balanced;  // 2 states, outputs (angle, rate)
   TransferFunction second_angle_tf = rate_pid;
   TransferFunction second_rate_tf = rate_pid;
   // second order designed from the outer loop's step response
-  StepMetrics outer_step;           // exact stepinfo of the outer loop
+  StepMetrics outer_step;  // exact stepinfo of the outer loop
   double rise_time = 0.0, overshoot_pct = 0.0;  // values used below
-  double wn = 0.0;                  // 1.8 / rise_time, rad/s
-  double zeta = 0.0;                // |ln(Mp/100)| / sqrt(pi^2 + ln^2(Mp/100))
+  double wn = 0.0;                              // 1.8 / rise_time, rad/s
+  double zeta = 0.0;  // |ln(Mp/100)| / sqrt(pi^2 + ln^2(Mp/100))
   TransferFunction second_design_tf = rate_pid;  // wn^2/(s^2+2 zeta wn s+wn^2)
   StateSpace second_design_canonical;  // companion form, outputs (angle, rate)
   StateSpace second_design_output;     // state (phi, phidot): C A C^-1, C B

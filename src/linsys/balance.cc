@@ -41,7 +41,8 @@ Eigen::MatrixXd SolveLyapunov(const Eigen::MatrixXd& a,
   // column j couples only to columns k > j through t^H
   for (Eigen::Index j = n - 1; j >= 0; --j) {
     Eigen::VectorXcd rhs = -f.col(j);
-    for (Eigen::Index k = j + 1; k < n; ++k) rhs -= std::conj(t(j, k)) * y.col(k);
+    for (Eigen::Index k = j + 1; k < n; ++k)
+      rhs -= std::conj(t(j, k)) * y.col(k);
     Eigen::MatrixXcd m = t;
     m.diagonal().array() += std::conj(t(j, j));
     for (Eigen::Index i = 0; i < n; ++i) {
@@ -83,8 +84,8 @@ BalancedRealization Balance(const StateSpace& sys) {
   const Eigen::MatrixXd lc = llt_c.matrixL();
   const Eigen::MatrixXd lo = llt_o.matrixL();
   // svd of lo^T lc = U S V^T gives T = lc V S^-1/2, T^-1 = S^-1/2 U^T lo^T
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(lo.transpose() * lc,
-                                        Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(
+      lo.transpose() * lc, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::VectorXd s = svd.singularValues();
   if (!(s.minCoeff() > 1e-12 * s.maxCoeff())) {
     throw pg::Error(

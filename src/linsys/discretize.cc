@@ -13,7 +13,8 @@ Eigen::MatrixXd MatrixExp(const Eigen::MatrixXd& m) {
   // scale so that the 1-norm is at most 1/2
   const double norm = m.cwiseAbs().colwise().sum().maxCoeff();
   int squarings = 0;
-  if (norm > 0.5) squarings = static_cast<int>(std::ceil(std::log2(norm / 0.5)));
+  if (norm > 0.5)
+    squarings = static_cast<int>(std::ceil(std::log2(norm / 0.5)));
   const Eigen::MatrixXd x = m / std::ldexp(1.0, squarings);
   // diagonal pade: c_k = c_{k-1} (q - k + 1) / (k (2q - k + 1))
   constexpr int kQ = 8;

@@ -1,12 +1,11 @@
 // Real polynomials stored as coefficient vectors, highest power first (the
-// MATLAB convention): p = [p0, p1, ..., pn] means p0 s^n + p1 s^(n-1) + ... + pn.
-// The variable is the Laplace variable s in rad/s unless a caller says
+// MATLAB convention): p = [p0, p1, ..., pn] means p0 s^n + p1 s^(n-1) + ... +
+// pn. The variable is the Laplace variable s in rad/s unless a caller says
 // otherwise; the helpers themselves are unit-free.
 #ifndef PG_LINSYS_POLYNOMIAL_H_
 #define PG_LINSYS_POLYNOMIAL_H_
 
 #include <Eigen/Dense>
-
 #include <complex>
 #include <vector>
 

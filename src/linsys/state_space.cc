@@ -23,8 +23,8 @@ Eigen::VectorXd CharPoly(const Eigen::MatrixXd& m) {
     throw pg::Error("CharPoly: eigenvalue iteration did not converge");
   }
   const Eigen::VectorXcd ev = es.eigenvalues();
-  return PolyFromRoots(std::vector<std::complex<double>>(
-      ev.data(), ev.data() + ev.size()));
+  return PolyFromRoots(
+      std::vector<std::complex<double>>(ev.data(), ev.data() + ev.size()));
 }
 
 }  // namespace
@@ -32,10 +32,10 @@ Eigen::VectorXd CharPoly(const Eigen::MatrixXd& m) {
 void StateSpace::Validate() const {
   const Eigen::Index n = a.rows();
   if (a.cols() != n) throw pg::Error("StateSpace: A is " + Dims(a));
-  if (b.rows() != n) throw pg::Error("StateSpace: B is " + Dims(b) +
-                                     " but A is " + Dims(a));
-  if (c.cols() != n) throw pg::Error("StateSpace: C is " + Dims(c) +
-                                     " but A is " + Dims(a));
+  if (b.rows() != n)
+    throw pg::Error("StateSpace: B is " + Dims(b) + " but A is " + Dims(a));
+  if (c.cols() != n)
+    throw pg::Error("StateSpace: C is " + Dims(c) + " but A is " + Dims(a));
   if (d.rows() != c.rows() || d.cols() != b.cols()) {
     throw pg::Error("StateSpace: D is " + Dims(d) + ", expected " +
                     std::to_string(c.rows()) + "x" + std::to_string(b.cols()));
@@ -75,8 +75,7 @@ TransferFunction ToTransferFunction(const StateSpace& sys, int out, int in) {
   const double d = sys.d(out, in);
   // det(sI - A + BC) = det(sI - A) (1 + C (sI - A)^-1 B)
   const Eigen::VectorXd den = CharPoly(sys.a);
-  const Eigen::VectorXd num =
-      PolyAdd(CharPoly(sys.a - b * c) - den, d * den);
+  const Eigen::VectorXd num = PolyAdd(CharPoly(sys.a - b * c) - den, d * den);
   return TransferFunction(PolyTrim(num, 1e-13), den);
 }
 
@@ -114,8 +113,7 @@ StateSpace Feedback(const StateSpace& sys, const StateSpace& fb, int sign) {
   const int n1 = sys.states(), n2 = fb.states();
   const int m = sys.inputs(), p = sys.outputs();
   // u = v + sg y2, y2 = C2 x2 + D2 y, y = C1 x1 + D1 u
-  const Eigen::MatrixXd e =
-      Eigen::MatrixXd::Identity(m, m) - sg * fb.d * sys.d;
+  const Eigen::MatrixXd e = Eigen::MatrixXd::Identity(m, m) - sg * fb.d * sys.d;
   Eigen::FullPivLU<Eigen::MatrixXd> lu(e);
   if (!lu.isInvertible()) throw pg::Error("Feedback: algebraic loop singular");
   const Eigen::MatrixXd ei = lu.inverse();
@@ -163,9 +161,10 @@ StateSpace Similarity(const StateSpace& sys, const Eigen::MatrixXd& t) {
 Eigen::MatrixXd DcGain(const StateSpace& sys) {
   sys.Validate();
   const int n = sys.states();
-  const Eigen::MatrixXd m = sys.is_discrete()
-                                ? Eigen::MatrixXd(Eigen::MatrixXd::Identity(n, n) - sys.a)
-                                : Eigen::MatrixXd(-sys.a);
+  const Eigen::MatrixXd m =
+      sys.is_discrete()
+          ? Eigen::MatrixXd(Eigen::MatrixXd::Identity(n, n) - sys.a)
+          : Eigen::MatrixXd(-sys.a);
   Eigen::FullPivLU<Eigen::MatrixXd> lu(m);
   if (n > 0 && !lu.isInvertible()) {
     throw pg::Error("DcGain: system has a pole at s = 0 (z = 1)");

@@ -7,7 +7,6 @@
 #define PG_LINSYS_STATE_SPACE_H_
 
 #include <Eigen/Dense>
-
 #include <complex>
 #include <vector>
 

@@ -136,7 +136,10 @@ StepMetrics StepInfo(const StateSpace& sys, int out, int in, double t_final,
     const double gr = 0.5 * (std::sqrt(5.0) - 1.0);
     for (int it = 0; it < 80 && b - a > 1e-12; ++it) {
       const double c = b - gr * (b - a), d = a + gr * (b - a);
-      if (e(c) > e(d)) b = d; else a = c;
+      if (e(c) > e(d))
+        b = d;
+      else
+        a = c;
     }
     m.peak_time = 0.5 * (a + b);
     const double e_pk = e(m.peak_time);

@@ -99,9 +99,9 @@ TransferFunction Feedback(const TransferFunction& g, const TransferFunction& h,
   }
   // g/(1 - sign g h) = ng dh / (dg dh - sign ng nh)
   const Eigen::VectorXd num = PolyMul(g.num(), h.den());
-  const Eigen::VectorXd den = PolyAdd(
-      PolyMul(g.den(), h.den()), -static_cast<double>(sign) *
-                                     PolyMul(g.num(), h.num()));
+  const Eigen::VectorXd den =
+      PolyAdd(PolyMul(g.den(), h.den()),
+              -static_cast<double>(sign) * PolyMul(g.num(), h.num()));
   if (PolyDegree(den) < 0) {
     throw pg::Error("Feedback: closed loop is ill-posed (1 - sign g h = 0)");
   }
@@ -109,8 +109,7 @@ TransferFunction Feedback(const TransferFunction& g, const TransferFunction& h,
 }
 
 TransferFunction Differentiate(const TransferFunction& g) {
-  return TransferFunction(PolyMul(g.num(), Eigen::Vector2d(1.0, 0.0)),
-                          g.den());
+  return TransferFunction(PolyMul(g.num(), Eigen::Vector2d(1.0, 0.0)), g.den());
 }
 
 BodeData Bode(const TransferFunction& g, const std::vector<double>& w) {

@@ -6,7 +6,6 @@
 #define PG_LINSYS_TRANSFER_FUNCTION_H_
 
 #include <Eigen/Dense>
-
 #include <complex>
 #include <vector>
 

@@ -42,8 +42,8 @@ cv::Mat TileFrames(const std::vector<cv::Mat>& frames, int cols) {
     }
     const int r = static_cast<int>(i) / cols;
     const int c = static_cast<int>(i) % cols;
-    frames[i].copyTo(out(cv::Rect(c * size.width, r * size.height, size.width,
-                                  size.height)));
+    frames[i].copyTo(out(
+        cv::Rect(c * size.width, r * size.height, size.width, size.height)));
   }
   return out;
 }

@@ -3,9 +3,8 @@
 #ifndef PG_RENDER_FRAMES_H_
 #define PG_RENDER_FRAMES_H_
 
-#include <opencv2/core.hpp>
-
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 

@@ -71,9 +71,9 @@ GlContext::GlContext(GlBackend backend) : backend_(backend) {
   if (backend == GlBackend::kOsmesa) {
     // rgba, 24-bit depth, 8-bit stencil, current on a tiny buffer: mujoco
     // renders into its own offscreen framebuffer object
-    auto create = Symbol<OSMesaContext (*)(GLenum, GLint, GLint, GLint,
-                                           OSMesaContext)>(
-        lib, "OSMesaCreateContextExt");
+    auto create =
+        Symbol<OSMesaContext (*)(GLenum, GLint, GLint, GLint, OSMesaContext)>(
+            lib, "OSMesaCreateContextExt");
     OSMesaContext ctx = create(OSMESA_RGBA, 24, 8, 8, nullptr);
     if (!ctx) throw Error("GL backend 'osmesa': OSMesaCreateContextExt failed");
     handle_ = ctx;
@@ -93,21 +93,33 @@ GlContext::GlContext(GlBackend backend) : backend_(backend) {
     }
     EGLDisplay dpy = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA,
                                           EGL_DEFAULT_DISPLAY, nullptr);
-    auto initialize =
-        Symbol<EGLBoolean (*)(EGLDisplay, EGLint*, EGLint*)>(lib, "eglInitialize");
+    auto initialize = Symbol<EGLBoolean (*)(EGLDisplay, EGLint*, EGLint*)>(
+        lib, "eglInitialize");
     EGLint major = 0, minor = 0;
     if (dpy == EGL_NO_DISPLAY || !initialize(dpy, &major, &minor)) {
       throw Error("GL backend 'egl': cannot initialise a surfaceless display");
     }
     display_ = dpy;
-    const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
-                                     EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
-                                     EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
-                                     EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE, 8,
-                                     EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+    const EGLint config_attribs[] = {EGL_SURFACE_TYPE,
+                                     EGL_PBUFFER_BIT,
+                                     EGL_RED_SIZE,
+                                     8,
+                                     EGL_GREEN_SIZE,
+                                     8,
+                                     EGL_BLUE_SIZE,
+                                     8,
+                                     EGL_ALPHA_SIZE,
+                                     8,
+                                     EGL_DEPTH_SIZE,
+                                     24,
+                                     EGL_STENCIL_SIZE,
+                                     8,
+                                     EGL_RENDERABLE_TYPE,
+                                     EGL_OPENGL_BIT,
                                      EGL_NONE};
-    auto choose = Symbol<EGLBoolean (*)(EGLDisplay, const EGLint*, EGLConfig*,
-                                        EGLint, EGLint*)>(lib, "eglChooseConfig");
+    auto choose =
+        Symbol<EGLBoolean (*)(EGLDisplay, const EGLint*, EGLConfig*, EGLint,
+                              EGLint*)>(lib, "eglChooseConfig");
     EGLConfig config;
     EGLint count = 0;
     if (!choose(dpy, config_attribs, &config, 1, &count) || count < 1) {
@@ -117,8 +129,9 @@ GlContext::GlContext(GlBackend backend) : backend_(backend) {
     if (!bind_api(EGL_OPENGL_API)) {
       throw Error("GL backend 'egl': eglBindAPI(EGL_OPENGL_API) failed");
     }
-    auto create = Symbol<EGLContext (*)(EGLDisplay, EGLConfig, EGLContext,
-                                        const EGLint*)>(lib, "eglCreateContext");
+    auto create =
+        Symbol<EGLContext (*)(EGLDisplay, EGLConfig, EGLContext,
+                              const EGLint*)>(lib, "eglCreateContext");
     EGLContext ctx = create(dpy, config, EGL_NO_CONTEXT, nullptr);
     if (ctx == EGL_NO_CONTEXT) {
       throw Error("GL backend 'egl': eglCreateContext failed");
@@ -128,8 +141,7 @@ GlContext::GlContext(GlBackend backend) : backend_(backend) {
     get_proc = get_proc_egl;
   }
   // limits and name of the renderer, for errors and benchmarks
-  auto get_integerv =
-      reinterpret_cast<GetIntegerv>(get_proc("glGetIntegerv"));
+  auto get_integerv = reinterpret_cast<GetIntegerv>(get_proc("glGetIntegerv"));
   auto get_string = reinterpret_cast<GetString>(get_proc("glGetString"));
   if (get_integerv) {
     GLint size = 0;
@@ -174,11 +186,11 @@ GlContext::~GlContext() {
             loaded_library, "eglMakeCurrent");
     make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (handle_) {
-      Symbol<EGLBoolean (*)(EGLDisplay, EGLContext)>(loaded_library,
-                                                     "eglDestroyContext")(
-          display_, handle_);
+      Symbol<EGLBoolean (*)(EGLDisplay, EGLContext)>(
+          loaded_library, "eglDestroyContext")(display_, handle_);
     }
-    Symbol<EGLBoolean (*)(EGLDisplay)>(loaded_library, "eglTerminate")(display_);
+    Symbol<EGLBoolean (*)(EGLDisplay)>(loaded_library,
+                                       "eglTerminate")(display_);
   }
 }
 

@@ -36,8 +36,8 @@ class GlContext {
 
  private:
   GlBackend backend_;
-  void* handle_ = nullptr;   // OSMesaContext or EGLContext
-  void* display_ = nullptr;  // EGLDisplay
+  void* handle_ = nullptr;           // OSMesaContext or EGLContext
+  void* display_ = nullptr;          // EGLDisplay
   unsigned char* buffer_ = nullptr;  // OSMesa's tiny default framebuffer
   int max_renderbuffer_ = 0;
   std::string renderer_;

@@ -29,7 +29,8 @@ struct H264Writer::Impl {
   [[noreturn]] void Fail(const std::string& what, int err = 0) {
     char buf[AV_ERROR_MAX_STRING_SIZE] = "";
     if (err) av_strerror(err, buf, sizeof(buf));
-    throw Error("video '" + path + "': " + what + (err ? std::string(": ") + buf : ""));
+    throw Error("video '" + path + "': " + what +
+                (err ? std::string(": ") + buf : ""));
   }
 
   // sends a frame (or nullptr to flush) and writes every packet that comes out
@@ -72,7 +73,8 @@ H264Writer::H264Writer(const std::string& path, double fps, int width,
   s.height = height;
   try {
     // mp4 container, libx264 encoder, yuv420p frames
-    if (avformat_alloc_output_context2(&s.fmt, nullptr, "mp4", path.c_str()) < 0) {
+    if (avformat_alloc_output_context2(&s.fmt, nullptr, "mp4", path.c_str()) <
+        0) {
       s.Fail("cannot create an MP4 container");
     }
     const AVCodec* enc = avcodec_find_encoder_by_name("libx264");
@@ -82,15 +84,18 @@ H264Writer::H264Writer(const std::string& path, double fps, int width,
     s.codec->height = height;
     s.codec->pix_fmt = AV_PIX_FMT_YUV420P;
     // a rational frame rate: fps in thousandths
-    s.codec->time_base = AVRational{1000, static_cast<int>(std::lround(fps * 1000))};
-    s.codec->framerate = AVRational{s.codec->time_base.den, s.codec->time_base.num};
+    s.codec->time_base =
+        AVRational{1000, static_cast<int>(std::lround(fps * 1000))};
+    s.codec->framerate =
+        AVRational{s.codec->time_base.den, s.codec->time_base.num};
     s.codec->gop_size = static_cast<int>(std::lround(fps));
     s.codec->thread_count = options.threads;
     if (s.fmt->oformat->flags & AVFMT_GLOBALHEADER) {
       s.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
     }
     av_opt_set(s.codec->priv_data, "preset", options.preset.c_str(), 0);
-    av_opt_set(s.codec->priv_data, "crf", std::to_string(options.crf).c_str(), 0);
+    av_opt_set(s.codec->priv_data, "crf", std::to_string(options.crf).c_str(),
+               0);
     int err = avcodec_open2(s.codec, enc, nullptr);
     if (err < 0) s.Fail("cannot open the H.264 encoder", err);
     s.stream = avformat_new_stream(s.fmt, nullptr);

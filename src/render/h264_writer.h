@@ -8,7 +8,6 @@
 #define PG_RENDER_H264_WRITER_H_
 
 #include <opencv2/core.hpp>
-
 #include <string>
 
 namespace pg {
@@ -16,7 +15,7 @@ namespace pg {
 struct H264Options {
   std::string preset = "veryfast";  // x264 preset: speed vs size
   int crf = 23;                     // constant quality (lower is better)
-  int threads = 1;                  // encoder threads (the renderer has the rest)
+  int threads = 1;  // encoder threads (the renderer has the rest)
 };
 
 class H264Writer {

@@ -66,7 +66,8 @@ Renderer::Renderer(const mjModel* m, const RenderOptions& options,
     mjr_makeContext(sized.get(), &con_, mjFONTSCALE_100);
   } catch (const Error& e) {
     mjv_freeScene(&scn_);
-    throw Error(std::string("cannot create the offscreen renderer: ") + e.what());
+    throw Error(std::string("cannot create the offscreen renderer: ") +
+                e.what());
   }
   // osmesa starts on the window buffer
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);
@@ -115,8 +116,8 @@ void Renderer::SetCamera(const mjModel* m, const mjData* d,
 
 cv::Mat Renderer::Render(const mjModel* m, mjData* d, const CameraView& view,
                          int width, int height) {
-  if (width > options_.max_width || height > options_.max_height ||
-      width < 1 || height < 1) {
+  if (width > options_.max_width || height > options_.max_height || width < 1 ||
+      height < 1) {
     throw Error("render size " + std::to_string(width) + "x" +
                 std::to_string(height) + " is outside the offscreen buffer " +
                 std::to_string(options_.max_width) + "x" +

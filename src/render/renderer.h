@@ -5,10 +5,10 @@
 #define PG_RENDER_RENDERER_H_
 
 #include <mujoco/mujoco.h>
-#include <opencv2/core.hpp>
 
 #include <functional>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <string>
 
 #include "src/render/gl_context.h"
@@ -33,7 +33,7 @@ struct CameraView {
 };
 
 struct RenderOptions {
-  int max_width = 640;   // offscreen buffer size, px
+  int max_width = 640;  // offscreen buffer size, px
   int max_height = 480;
   bool shadows = true;
   int msaa = 0;          // multisamples; 0 is about twice as fast on llvmpipe
@@ -52,8 +52,8 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Renders `view` at width x height into a new top-down BGR image.
-  cv::Mat Render(const mjModel* m, mjData* d, const CameraView& view,
-                 int width, int height);
+  cv::Mat Render(const mjModel* m, mjData* d, const CameraView& view, int width,
+                 int height);
 
   // Called after mjv_updateScene to add decoration geoms (lines, markers).
   using Decorator = std::function<void(mjvScene* scene)>;

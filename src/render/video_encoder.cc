@@ -1,6 +1,5 @@
 #include "src/render/video_encoder.h"
 
-
 #include <cstdio>
 #include <memory>
 
@@ -47,7 +46,8 @@ VideoEncoder::~VideoEncoder() {
 }
 
 void VideoEncoder::Push(cv::Mat frame) {
-  if (frame.cols != width_ || frame.rows != height_ || frame.type() != CV_8UC3) {
+  if (frame.cols != width_ || frame.rows != height_ ||
+      frame.type() != CV_8UC3) {
     throw Error("video '" + path_ + "': frame " + std::to_string(frame.cols) +
                 "x" + std::to_string(frame.rows) + " does not match " +
                 std::to_string(width_) + "x" + std::to_string(height_) +

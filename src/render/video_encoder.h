@@ -1,17 +1,16 @@
 // H.264 MP4 encoding (H264Writer: FFmpeg's libx264, preset veryfast, one
-// thread, yuv420p) on its own thread behind a bounded frame queue: the simulation hands frames
-// over and goes on; memory is bounded by the queue whatever the run length.
-// The file is written under a temporary name and renamed on Close(), so a
-// finished file is always playable.
+// thread, yuv420p) on its own thread behind a bounded frame queue: the
+// simulation hands frames over and goes on; memory is bounded by the queue
+// whatever the run length. The file is written under a temporary name and
+// renamed on Close(), so a finished file is always playable.
 #ifndef PG_RENDER_VIDEO_ENCODER_H_
 #define PG_RENDER_VIDEO_ENCODER_H_
-
-#include <opencv2/core.hpp>
 
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
 #include <mutex>
+#include <opencv2/core.hpp>
 #include <string>
 #include <thread>
 

@@ -13,7 +13,8 @@ namespace {
 
 std::shared_mutex registry_mutex;
 std::unordered_map<const mjData*, CallbackTarget*>& Registry() {
-  static auto* registry = new std::unordered_map<const mjData*, CallbackTarget*>;
+  static auto* registry =
+      new std::unordered_map<const mjData*, CallbackTarget*>;
   return *registry;
 }
 

@@ -46,7 +46,8 @@ int ContactsBetweenFreeBodies(const mjModel* m, const mjData* d) {
   return count;
 }
 
-std::array<double, 3> AngularVelocityWorld(const mjData* d, const FreeJoint& j) {
+std::array<double, 3> AngularVelocityWorld(const mjData* d,
+                                           const FreeJoint& j) {
   const mjtNum* q = d->qpos + j.qpos + 3;
   mjtNum world[3];
   mju_rotVecQuat(world, d->qvel + j.qvel + 3, q);

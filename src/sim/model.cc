@@ -73,14 +73,29 @@ int RequireId(const mjModel* m, mjtObj type, const std::string& name,
   // list what exists so the user sees the naming scheme
   int count = 0;
   switch (type) {
-    case mjOBJ_BODY: count = m->nbody; break;
-    case mjOBJ_JOINT: count = m->njnt; break;
-    case mjOBJ_GEOM: count = m->ngeom; break;
-    case mjOBJ_SITE: count = m->nsite; break;
-    case mjOBJ_CAMERA: count = m->ncam; break;
-    case mjOBJ_ACTUATOR: count = m->nu; break;
-    case mjOBJ_SENSOR: count = m->nsensor; break;
-    default: break;
+    case mjOBJ_BODY:
+      count = m->nbody;
+      break;
+    case mjOBJ_JOINT:
+      count = m->njnt;
+      break;
+    case mjOBJ_GEOM:
+      count = m->ngeom;
+      break;
+    case mjOBJ_SITE:
+      count = m->nsite;
+      break;
+    case mjOBJ_CAMERA:
+      count = m->ncam;
+      break;
+    case mjOBJ_ACTUATOR:
+      count = m->nu;
+      break;
+    case mjOBJ_SENSOR:
+      count = m->nsensor;
+      break;
+    default:
+      break;
   }
   std::ostringstream names;
   int listed = 0;

@@ -9,21 +9,28 @@ namespace pg {
 namespace {
 
 // warnings that mean the physics can no longer be trusted
-bool IsFatal(int warning) {
-  return warning != mjWARN_VGEOMFULL;
-}
+bool IsFatal(int warning) { return warning != mjWARN_VGEOMFULL; }
 
 const char* WarningName(int warning) {
   switch (warning) {
-    case mjWARN_INERTIA: return "INERTIA";
-    case mjWARN_CONTACTFULL: return "CONTACTFULL";
-    case mjWARN_CNSTRFULL: return "CNSTRFULL";
-    case mjWARN_VGEOMFULL: return "VGEOMFULL";
-    case mjWARN_BADQPOS: return "BADQPOS";
-    case mjWARN_BADQVEL: return "BADQVEL";
-    case mjWARN_BADQACC: return "BADQACC";
-    case mjWARN_BADCTRL: return "BADCTRL";
-    default: return "UNKNOWN";
+    case mjWARN_INERTIA:
+      return "INERTIA";
+    case mjWARN_CONTACTFULL:
+      return "CONTACTFULL";
+    case mjWARN_CNSTRFULL:
+      return "CNSTRFULL";
+    case mjWARN_VGEOMFULL:
+      return "VGEOMFULL";
+    case mjWARN_BADQPOS:
+      return "BADQPOS";
+    case mjWARN_BADQVEL:
+      return "BADQVEL";
+    case mjWARN_BADQACC:
+      return "BADQACC";
+    case mjWARN_BADCTRL:
+      return "BADCTRL";
+    default:
+      return "UNKNOWN";
   }
 }
 
@@ -47,17 +54,20 @@ Simulation::~Simulation() {
 }
 
 void Simulation::AddController(std::shared_ptr<Controller> controller) {
-  if (started_) throw Error("Simulation: add controllers before the first step");
+  if (started_)
+    throw Error("Simulation: add controllers before the first step");
   controllers_.push_back({std::move(controller), 1});
 }
 
 void Simulation::AddForceModel(std::shared_ptr<ForceModel> force_model) {
-  if (started_) throw Error("Simulation: add force models before the first step");
+  if (started_)
+    throw Error("Simulation: add force models before the first step");
   force_models_.push_back(std::move(force_model));
 }
 
 void Simulation::AddPlantState(std::shared_ptr<PlantState> plant_state) {
-  if (started_) throw Error("Simulation: add plant states before the first step");
+  if (started_)
+    throw Error("Simulation: add plant states before the first step");
   plant_states_.push_back(std::move(plant_state));
 }
 
@@ -113,7 +123,8 @@ void Simulation::Reset(int key) {
 
 void Simulation::RunDueControllers() {
   for (auto& s : controllers_) {
-    if (tick_ % s.divisor == 0) s.controller->Compute(model_.get(), data_.get());
+    if (tick_ % s.divisor == 0)
+      s.controller->Compute(model_.get(), data_.get());
   }
 }
 
@@ -181,8 +192,8 @@ void Simulation::CheckDivergence(double t_before) {
     if (!IsFatal(i)) continue;
     std::ostringstream msg;
     msg << "simulation diverged at t = " << t << " s: MuJoCo warning "
-        << WarningName(i) << " ("
-        << mju_warningText(i, d->warning[i].lastinfo) << ")";
+        << WarningName(i) << " (" << mju_warningText(i, d->warning[i].lastinfo)
+        << ")";
     throw DivergenceError(msg.str(), t);
   }
   // mujoco checks qpos, qvel and qacc itself at every step (a bad number

@@ -29,7 +29,8 @@ Flight Make(const std::vector<std::array<double, 3>>& start,
     sc.drones.push_back(d);
   }
   Flight f;
-  f.sim = std::make_unique<Simulation>(LoadModelString(CrazyflieMjcf(sc), "aero"));
+  f.sim =
+      std::make_unique<Simulation>(LoadModelString(CrazyflieMjcf(sc), "aero"));
   for (size_t i = 0; i < start.size(); ++i) {
     FirmwareConfig fc;
     fc.drone = static_cast<int>(i);
@@ -59,7 +60,8 @@ double HoverPwm(double z, bool ground_effect, double* rotor_z = nullptr) {
     }
   }
   if (rotor_z) {
-    const int site = mj_name2id(f.sim->model(), mjOBJ_SITE, MotorName(0, 1).c_str());
+    const int site =
+        mj_name2id(f.sim->model(), mjOBJ_SITE, MotorName(0, 1).c_str());
     *rotor_z = f.sim->data()->site_xpos[3 * site + 2];
   }
   return sum / n;

@@ -20,7 +20,8 @@ TEST(AttitudeLoop, FirstStepOutputs) {
   EXPECT_DOUBLE_EQ(r[0], 30.0 + 0.03);
   // yaw error wraps: desired 170, actual -170 -> error -20
   const auto y = att.CorrectAttitude({0, 0, -170}, {0, 0, 170});
-  EXPECT_NEAR(y[2], 6.0 * -20.0 + 1.0 * -20.0 * 0.002 + 0.35 * -20.0 / 0.002, 1e-9);
+  EXPECT_NEAR(y[2], 6.0 * -20.0 + 1.0 * -20.0 * 0.002 + 0.35 * -20.0 / 0.002,
+              1e-9);
 }
 
 TEST(RateLoop, FirstStepAndInt16Saturation) {
@@ -57,7 +58,7 @@ TEST(VelocityLoop, TiltAndThrustLimits) {
   sp.velocity = {5.0, -5.0, -5.0};
   const auto out = pos.Update(sp, State{});
   EXPECT_DOUBLE_EQ(out[1], -20.0);
-  EXPECT_DOUBLE_EQ(out[0], 20.0);  // -vy error -> roll right
+  EXPECT_DOUBLE_EQ(out[0], 20.0);     // -vy error -> roll right
   EXPECT_DOUBLE_EQ(out[2], 20000.0);  // floored at thrust_min
 }
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "controllers/crazyflie/thrust_map.h"
 #include "controllers/crazyflie/params.h"
+#include "controllers/crazyflie/thrust_map.h"
 #include "tests/crazyflie/sim_helpers.h"
 
 namespace pg::cf {
@@ -23,12 +23,14 @@ FirmwareConfig Quiet() {
 
 // Take off with the high-level commander to 0.5 m in 2 s, then stream the
 // hover position; return the largest 3D error over [t0, t_end].
-double TakeoffAndHold(Rig& rig, double t0, double t_end, double* pwm_mean = nullptr) {
+double TakeoffAndHold(Rig& rig, double t0, double t_end,
+                      double* pwm_mean = nullptr) {
   double max_err = 0.0, pwm_sum = 0.0;
   long n = 0;
   rig.fw[0]->commander().takeoff(0.5, 2.0);
   rig.RunUntil(t_end, [&](double t) {
-    if (t >= 3.0) rig.fw[0]->commander().send_position_setpoint(0.0, 0.0, 0.5, 0.0);
+    if (t >= 3.0)
+      rig.fw[0]->commander().send_position_setpoint(0.0, 0.0, 0.5, 0.0);
     if (t >= t0) {
       const mjtNum* p = rig.pos(0);
       max_err = std::max(max_err, std::hypot(p[0], p[1], p[2] - 0.5));
@@ -44,8 +46,10 @@ TEST(CrazyflieHover, HoldsPositionWithoutNoise) {
   Rig rig(SwarmConfig{}, Quiet());
   double pwm = 0;
   const double err = TakeoffAndHold(rig, 14.0, 20.0, &pwm);
-  std::printf("hover without noise: max error %.4f m over 14-20 s, mean PWM %.1f (map %.1f)\n",
-              err, pwm, HoverPwm(kMass));
+  std::printf(
+      "hover without noise: max error %.4f m over 14-20 s, mean PWM %.1f (map "
+      "%.1f)\n",
+      err, pwm, HoverPwm(kMass));
   // the z integrators wind up during the climb and bleed off with a ~4 s
   // time constant (position z ki/kp = 0.25 1/s): about 1.3 cm remain at 8 s
   // and 2.5 mm at 14 s (measured); 5 mm leaves margin but fails on a loop
@@ -72,12 +76,15 @@ TEST(CrazyflieHover, TracksStepInX) {
   rig.RunUntil(14.0, [&](double) {
     rig.fw[0]->commander().send_position_setpoint(0.5, 0.0, 0.5, 0.0);
     const State& s = rig.fw[0]->estimate();
-    max_tilt = std::max({max_tilt, std::abs(s.roll_deg), std::abs(s.pitch_deg)});
+    max_tilt =
+        std::max({max_tilt, std::abs(s.roll_deg), std::abs(s.pitch_deg)});
     max_x = std::max(max_x, rig.pos(0)[0]);
   });
   const mjtNum* p = rig.pos(0);
-  std::printf("x step 0.5 m: final %.4f %.4f %.4f, overshoot %.4f m, max tilt %.2f deg\n", p[0],
-              p[1], p[2], max_x - 0.5, max_tilt);
+  std::printf(
+      "x step 0.5 m: final %.4f %.4f %.4f, overshoot %.4f m, max tilt %.2f "
+      "deg\n",
+      p[0], p[1], p[2], max_x - 0.5, max_tilt);
   EXPECT_NEAR(p[0], 0.5, 0.01);
   EXPECT_NEAR(p[2], 0.5, 0.02);
   // the velocity loop's tilt command is capped at 20 deg; the attitude loop
@@ -92,7 +99,8 @@ TEST(CrazyflieHover, SwarmOfFourHoversApart) {
   Rig rig(sc, Quiet());
   rig.RunUntil(6.0, [&](double) {
     for (int i = 0; i < 4; ++i) {
-      rig.fw[i]->commander().send_position_setpoint(0.5 * i, 0.0, 0.3 + 0.1 * i, 0.0);
+      rig.fw[i]->commander().send_position_setpoint(0.5 * i, 0.0, 0.3 + 0.1 * i,
+                                                    0.0);
     }
   });
   for (int i = 0; i < 4; ++i) {

@@ -72,10 +72,12 @@ std::array<double, 3> BodyAngAcc(const Control& c) {
   mjData* d = mj_makeData(m.get());
   const auto pwm = Mix(c);
   for (int k = 0; k < 4; ++k) {
-    d->ctrl[mj_name2id(m.get(), mjOBJ_ACTUATOR, MotorName(0, k + 1).c_str())] = PwmToThrust(pwm[k]);
+    d->ctrl[mj_name2id(m.get(), mjOBJ_ACTUATOR, MotorName(0, k + 1).c_str())] =
+        PwmToThrust(pwm[k]);
   }
   mj_forward(m.get(), d);
-  std::array<double, 3> w = {d->qacc[3], d->qacc[4], d->qacc[5]};  // free joint: body frame
+  std::array<double, 3> w = {d->qacc[3], d->qacc[4],
+                             d->qacc[5]};  // free joint: body frame
   mj_deleteData(d);
   return w;
 }

@@ -1,7 +1,5 @@
 // The generated MJCF: loads, mass and inertia, names, motor lag, binding
 // errors of the firmware adapter.
-#include "controllers/crazyflie/crazyflie_mjcf.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "controllers/crazyflie/crazyflie_mjcf.h"
 #include "controllers/crazyflie/firmware.h"
 #include "controllers/crazyflie/params.h"
 #include "src/sim/error.h"
@@ -30,8 +29,10 @@ TEST(CrazyflieMjcf, MassAndPrincipalInertiaMatchTheTensor) {
     // principal moments: same invariants as the full tensor of eq. 5.33
     const double* I = m->body_inertia + 3 * b;
     const double tr = kIxx + kIyy + kIzz;
-    const double j2 = kIxx * kIyy + kIyy * kIzz + kIxx * kIzz - kIxy * kIxy - kIxz * kIxz - kIyz * kIyz;
-    const double det = kIxx * (kIyy * kIzz - kIyz * kIyz) - kIxy * (kIxy * kIzz - kIyz * kIxz) +
+    const double j2 = kIxx * kIyy + kIyy * kIzz + kIxx * kIzz - kIxy * kIxy -
+                      kIxz * kIxz - kIyz * kIyz;
+    const double det = kIxx * (kIyy * kIzz - kIyz * kIyz) -
+                       kIxy * (kIxy * kIzz - kIyz * kIxz) +
                        kIxz * (kIxy * kIyz - kIyy * kIxz);
     EXPECT_NEAR(I[0] + I[1] + I[2], tr, 1e-12);
     EXPECT_NEAR(I[0] * I[1] + I[1] * I[2] + I[0] * I[2], j2, 1e-17);
@@ -50,11 +51,13 @@ TEST(CrazyflieMjcf, MassMatrixHoldsTheFullTensor) {
   // free joint: translational block m * I, rotational block the body-frame
   // inertia at the centre of mass (drone at rest, level)
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(M[k * 6 + k], 0.032, 1e-12);
-  const double expect[3][3] = {{kIxx, kIxy, kIxz}, {kIxy, kIyy, kIyz}, {kIxz, kIyz, kIzz}};
+  const double expect[3][3] = {
+      {kIxx, kIxy, kIxz}, {kIxy, kIyy, kIyz}, {kIxz, kIyz, kIzz}};
   // MuJoCo's compiler diagonalises the tensor iteratively (about 1e-7
   // relative): 1e-12 kg m^2 is 1e-6 of the smallest product of inertia
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(M[(3 + r) * 6 + 3 + c], expect[r][c], 1e-12);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(M[(3 + r) * 6 + 3 + c], expect[r][c], 1e-12);
   }
   mj_deleteData(d);
 }
@@ -86,13 +89,17 @@ TEST(CrazyflieMjcf, RejectsBadInput) {
 
 TEST(CrazyflieMjcf, ExtrasAndCamerasAreInjected) {
   SwarmConfig sc;
-  sc.extra_worldbody_xml = R"(<body name="target" pos="1 1 1"><geom type="sphere" size="0.05"/></body>)";
-  sc.cameras = {R"(<camera name="overview" pos="0 -3 2" xyaxes="1 0 0 0 0.55 0.83"/>)"};
-  sc.extra_actuator_xml = R"(<motor name="dummy" joint="cf0_root" gear="1 0 0 0 0 0"/>)";
+  sc.extra_worldbody_xml =
+      R"(<body name="target" pos="1 1 1"><geom type="sphere" size="0.05"/></body>)";
+  sc.cameras = {
+      R"(<camera name="overview" pos="0 -3 2" xyaxes="1 0 0 0 0.55 0.83"/>)"};
+  sc.extra_actuator_xml =
+      R"(<motor name="dummy" joint="cf0_root" gear="1 0 0 0 0 0"/>)";
   ModelPtr m = LoadModelString(CrazyflieMjcf(sc), "mjcf_test");
   EXPECT_GE(mj_name2id(m.get(), mjOBJ_BODY, "target"), 0);
   EXPECT_GE(mj_name2id(m.get(), mjOBJ_CAMERA, "overview"), 0);
-  EXPECT_EQ(mj_name2id(m.get(), mjOBJ_ACTUATOR, "dummy"), 0);  // stateless first
+  EXPECT_EQ(mj_name2id(m.get(), mjOBJ_ACTUATOR, "dummy"),
+            0);  // stateless first
 }
 
 TEST(CrazyflieFirmware, BindFindsEverythingOrSaysWhatIsMissing) {
@@ -109,7 +116,8 @@ TEST(CrazyflieFirmware, BindFindsEverythingOrSaysWhatIsMissing) {
     missing.Bind(m.get());
     FAIL() << "no error for drone cf2";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("cf2_m1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cf2_m1"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -124,7 +132,8 @@ TEST(CrazyflieFirmware, StepMustDivideTheLoopPeriods) {
     fw.Bind(m.get());
     FAIL() << "no error for a 2 ms period";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("does not divide"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("does not divide"), std::string::npos)
+        << e.what();
   }
   fc.period_s = 0.001;  // 1 ms period on a 2 ms step
   CrazyflieFirmware fw2(fc);
@@ -141,9 +150,11 @@ TEST(QuatToEuler, KnownRotations) {
   const double h = std::sqrt(0.5);
   const double yaw90[4] = {h, 0, 0, h};
   EXPECT_NEAR(QuatToEulerDeg(yaw90)[2], 90.0, 1e-9);
-  const double roll30[4] = {std::cos(std::numbers::pi / 12), std::sin(std::numbers::pi / 12), 0, 0};
+  const double roll30[4] = {std::cos(std::numbers::pi / 12),
+                            std::sin(std::numbers::pi / 12), 0, 0};
   EXPECT_NEAR(QuatToEulerDeg(roll30)[0], 30.0, 1e-9);
-  const double pitch20[4] = {std::cos(std::numbers::pi / 18), 0, std::sin(std::numbers::pi / 18), 0};
+  const double pitch20[4] = {std::cos(std::numbers::pi / 18), 0,
+                             std::sin(std::numbers::pi / 18), 0};
   EXPECT_NEAR(QuatToEulerDeg(pitch20)[1], 20.0, 1e-9);
 }
 

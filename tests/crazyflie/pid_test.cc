@@ -12,7 +12,8 @@ namespace {
 
 // |H(e^{jw})| of the filter's biquad at frequency f [Hz], sampled at fs.
 double Gain(const Lpf2& f, double hz, double fs) {
-  const std::complex<double> z = std::polar(1.0, 2.0 * std::numbers::pi * hz / fs);
+  const std::complex<double> z =
+      std::polar(1.0, 2.0 * std::numbers::pi * hz / fs);
   const std::complex<double> zi = 1.0 / z;
   const std::complex<double> num = f.b0() * (1.0 + 2.0 * zi + zi * zi);
   const std::complex<double> den = 1.0 + f.a1() * zi + f.a2() * zi * zi;
@@ -25,7 +26,8 @@ TEST(Lpf2, UnitDcGainAndMinus3dBAtCutoff) {
   EXPECT_NEAR(Gain(f, 0.0, 500.0), 1.0, 1e-12);
   // Butterworth: |H| = 1/sqrt(2) exactly at the (pre-warped) cutoff
   EXPECT_NEAR(Gain(f, 20.0, 500.0), 1.0 / std::sqrt(2.0), 1e-9);
-  // second order: -40 dB/decade, so at 10 fc well below 0.05 (bilinear adds a zero at fs/2)
+  // second order: -40 dB/decade, so at 10 fc well below 0.05 (bilinear adds a
+  // zero at fs/2)
   EXPECT_LT(Gain(f, 200.0, 500.0), 0.02);
   // the time-domain filter settles on a step at 1.0
   double y = 0;
@@ -38,10 +40,12 @@ TEST(Lpf2, SineAtCutoffIsAttenuatedBy3dB) {
   Lpf2 f(fs, fc);
   double peak = 0;
   for (int i = 0; i < 2000; ++i) {
-    const double y = f.Apply(std::sin(2.0 * std::numbers::pi * fc * i / fs + 0.3));
+    const double y =
+        f.Apply(std::sin(2.0 * std::numbers::pi * fc * i / fs + 0.3));
     if (i > 1000) peak = std::max(peak, std::abs(y));
   }
-  // sampled peak of a 20 Hz sine at 100 Hz is within cos(pi/5) of the true amplitude
+  // sampled peak of a 20 Hz sine at 100 Hz is within cos(pi/5) of the true
+  // amplitude
   EXPECT_LE(peak, 1.0 / std::sqrt(2.0) + 1e-6);
   EXPECT_GE(peak, std::cos(std::numbers::pi / 5.0) / std::sqrt(2.0) - 1e-6);
 }

@@ -36,7 +36,8 @@ struct Rig {
   }
 
   // Runs until simulated time t_end [s]; `each` is called before each step.
-  void RunUntil(double t_end, const std::function<void(double)>& each = nullptr) {
+  void RunUntil(double t_end,
+                const std::function<void(double)>& each = nullptr) {
     const mjModel* m = model.get();
     mjData* d = data.get();
     while (d->time < t_end - 1e-9) {
@@ -47,7 +48,8 @@ struct Rig {
   }
 
   const mjtNum* pos(int i) const {
-    return data->xpos + 3 * mj_name2id(model.get(), mjOBJ_BODY, DroneName(i).c_str());
+    return data->xpos +
+           3 * mj_name2id(model.get(), mjOBJ_BODY, DroneName(i).c_str());
   }
 };
 

@@ -7,13 +7,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <nlohmann/json.hpp>
-#include <opencv2/videoio.hpp>
-
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -68,7 +67,8 @@ void CheckKept(const fs::path& dir, const std::string& status) {
     if (e.path().extension() == ".csv") {
       ++csv;
       try {
-        Check(!pg::ReadCsv(e.path().string()).rows.empty(), name + " parses with rows");
+        Check(!pg::ReadCsv(e.path().string()).rows.empty(),
+              name + " parses with rows");
       } catch (const std::exception& ex) {
         Check(false, name + ": " + ex.what());
       }
@@ -87,7 +87,8 @@ void CheckKept(const fs::path& dir, const std::string& status) {
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::cerr << "usage: failure_check <binary> <work folder> <delay s> [args]\n";
+    std::cerr
+        << "usage: failure_check <binary> <work folder> <delay s> [args]\n";
     return 2;
   }
   const std::string exe = argv[1];
@@ -97,9 +98,9 @@ int main(int argc, char** argv) {
   fs::remove_all(work);
   fs::create_directories(work);
   auto args = [&](const fs::path& out, std::vector<std::string> more) {
-    std::vector<std::string> a = {exe, "--quiet", "--out", out.string(),
-                                  "--set", "video.width=320", "--set",
-                                  "video.height=240"};
+    std::vector<std::string> a = {
+        exe,     "--quiet",         "--out", out.string(),
+        "--set", "video.width=320", "--set", "video.height=240"};
     a.insert(a.end(), extra.begin(), extra.end());
     a.insert(a.end(), more.begin(), more.end());
     return a;
@@ -107,7 +108,8 @@ int main(int argc, char** argv) {
 
   // divergence half a second in: exit 3, status diverged, logs kept
   const fs::path div = work / "diverged";
-  Check(RunWith(args(div, {"--duration", "2", "--set", "debug.nan_at_s=0.5"}), -1) == 3,
+  Check(RunWith(args(div, {"--duration", "2", "--set", "debug.nan_at_s=0.5"}),
+                -1) == 3,
         "divergence exits 3");
   CheckKept(div, "diverged");
 

@@ -4,13 +4,12 @@
 // bit, and checks that bad input fails before anything is written.
 //
 //   smoke_check <experiment binary> <work folder> [extra args...]
-#include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -46,7 +45,8 @@ void CheckOutputs(const fs::path& dir) {
   nlohmann::json metrics;
   try {
     metrics = nlohmann::json::parse(Slurp(dir / "metrics.json"));
-    Check(metrics.value("status", "") == "completed", "metrics.json status completed");
+    Check(metrics.value("status", "") == "completed",
+          "metrics.json status completed");
   } catch (const std::exception& e) {
     Check(false, std::string("metrics.json parses: ") + e.what());
   }

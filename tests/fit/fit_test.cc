@@ -44,7 +44,8 @@ TEST(FitQuadratic, ExactWithoutNoiseAndCovarianceEqualsLinearTheory) {
   double p[3] = {0, 0, 0};
   ceres::Problem problem;
   for (size_t i = 0; i < x.size(); ++i) {
-    problem.AddResidualBlock(QuadraticResidual::Create(x[i], y[i], sigma), nullptr, p);
+    problem.AddResidualBlock(QuadraticResidual::Create(x[i], y[i], sigma),
+                             nullptr, p);
   }
   const FitResult r = Solve(problem, {{p, 3, {"a", "b", "c"}}});
   ASSERT_TRUE(r.covariance_ok);
@@ -57,7 +58,8 @@ TEST(FitQuadratic, ExactWithoutNoiseAndCovarianceEqualsLinearTheory) {
   for (size_t i = 0; i < x.size(); ++i) xm.row(i) << x[i] * x[i], x[i], 1.0;
   const Eigen::MatrixXd cov = sigma * sigma * (xm.transpose() * xm).inverse();
   for (int k = 0; k < 3; ++k) {
-    EXPECT_NEAR(r.stddev[k], std::sqrt(cov(k, k)), 1e-9 * std::sqrt(cov(k, k))) << k;
+    EXPECT_NEAR(r.stddev[k], std::sqrt(cov(k, k)), 1e-9 * std::sqrt(cov(k, k)))
+        << k;
   }
 }
 
@@ -75,7 +77,9 @@ TEST(FitAffine, MonteCarloSpreadMatchesReportedSigma) {
     for (int i = 0; i < 50; ++i) {
       const double x = 0.1 * i;
       problem.AddResidualBlock(
-          AffineResidual::Create(x, 1.0 + 2.0 * x + 0.05 * rng.Gaussian(), 0.05), nullptr, p);
+          AffineResidual::Create(x, 1.0 + 2.0 * x + 0.05 * rng.Gaussian(),
+                                 0.05),
+          nullptr, p);
     }
     const FitResult r = Solve(problem, {{p, 2, {"p0", "p1"}}});
     est.push_back(r.value[1]);
@@ -90,20 +94,23 @@ TEST(FitAffine, MonteCarloSpreadMatchesReportedSigma) {
   EXPECT_NEAR(mean, 2.0, 4.0 * reported / std::sqrt(runs));
 }
 
-FitResult FitFirstOrderSteps(const std::vector<double>& t, const std::vector<double>& y,
-                             double sigma, ceres::LossFunction* loss = nullptr) {
+FitResult FitFirstOrderSteps(const std::vector<double>& t,
+                             const std::vector<double>& y, double sigma,
+                             ceres::LossFunction* loss = nullptr) {
   auto u = Steps();
   double p[2] = {1.0, 0.1}, d[1] = {0.0};
   ceres::Problem problem;
   for (size_t i = 0; i < t.size(); ++i) {
-    problem.AddResidualBlock(FirstOrderStepResidual::Create(u, t[i], y[i], sigma), loss, p, d);
+    problem.AddResidualBlock(
+        FirstOrderStepResidual::Create(u, t[i], y[i], sigma), loss, p, d);
   }
   problem.SetParameterBlockConstant(d);
   problem.SetParameterLowerBound(p, 1, 1e-3);
   return Solve(problem, {{p, 2, {"K", "tau"}}, {d, 1, {"delay"}}});
 }
 
-std::vector<double> FirstOrderData(const std::vector<double>& t, double k, double tau) {
+std::vector<double> FirstOrderData(const std::vector<double>& t, double k,
+                                   double tau) {
   auto u = Steps();
   std::vector<double> y;
   for (double ti : t) {
@@ -148,7 +155,8 @@ TEST(FitFirstOrderSteps, RobustLossRejectsOutliersThatBreakLeastSquares) {
   }
   ASSERT_GT(n, 20);
   const FitResult plain = FitFirstOrderSteps(t, y, 0.1);
-  const FitResult robust = FitFirstOrderSteps(t, y, 0.1, new ceres::CauchyLoss(2.0));
+  const FitResult robust =
+      FitFirstOrderSteps(t, y, 0.1, new ceres::CauchyLoss(2.0));
   // plain least squares is pulled far outside its own error bars ...
   EXPECT_GT(std::abs(plain.value[0] - 1.07), 10 * plain.stddev[0]);
   // ... the robust fit stays within 4 of its sigmas
@@ -170,8 +178,9 @@ TEST(FitSecondOrderSteps, RecoversParametersWithDelay) {
     double p[3] = {1.1, 7.0, 0.8}, d[1] = {0.005};
     ceres::Problem problem;
     for (size_t i = 0; i < t.size(); ++i) {
-      problem.AddResidualBlock(SecondOrderStepResidual::Create(u, t[i], data[i], 0.05),
-                               nullptr, p, d);
+      problem.AddResidualBlock(
+          SecondOrderStepResidual::Create(u, t[i], data[i], 0.05), nullptr, p,
+          d);
     }
     problem.SetParameterLowerBound(d, 0, 0.0);
     return Solve(problem, {{p, 3, {"K", "wn", "zeta"}}, {d, 1, {"delay"}}});
@@ -186,7 +195,8 @@ TEST(FitSecondOrderSteps, RecoversParametersWithDelay) {
   Corrupt(yn, {0.05, 0.0, 0.0}, rng);
   const FitResult noisy = fit(yn);
   ASSERT_TRUE(noisy.covariance_ok);
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(noisy.value[k], truth[k], 4 * noisy.stddev[k]) << k;
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(noisy.value[k], truth[k], 4 * noisy.stddev[k]) << k;
   EXPECT_NEAR(noisy.value[3], delay, 4 * noisy.stddev[3]);
 }
 
@@ -206,10 +216,12 @@ TEST(FitLaggedQuadratic, RecoversMapAndTimeConstant) {
   double p[3] = {0.05, 0.05, 0.0}, q[1] = {0.05};
   ceres::Problem problem;
   for (size_t i = 0; i < t.size(); ++i) {
-    problem.AddResidualBlock(LaggedQuadraticResidual::Create(x, 4.0, t[i], y[i], 1e-3),
-                             nullptr, p, q);
+    problem.AddResidualBlock(
+        LaggedQuadraticResidual::Create(x, 4.0, t[i], y[i], 1e-3), nullptr, p,
+        q);
   }
-  const FitResult r = Solve(problem, {{p, 3, {"a", "b", "c"}}, {q, 1, {"tau"}}});
+  const FitResult r =
+      Solve(problem, {{p, 3, {"a", "b", "c"}}, {q, 1, {"tau"}}});
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(r.value[k], truth[k], 1e-10) << k;
   EXPECT_NEAR(r.value[3], 0.072, 1e-10);
 }
@@ -227,19 +239,22 @@ TEST(FitFrequency, EmpiricalResponseOfAChirpRecoversFirstOrder) {
     const double ti = i * dt;
     const double len = 9.0;
     const double env = ti < len ? std::sin(std::numbers::pi * ti / len) : 0.0;
-    const double ui = env * std::sin(2 * std::numbers::pi * (0.2 * ti + 0.25 * ti * ti));
+    const double ui =
+        env * std::sin(2 * std::numbers::pi * (0.2 * ti + 0.25 * ti * ti));
     t.push_back(ti);
     u.push_back(ui);
     y.push_back(state);
     state = a * state + (1 - a) * k * ui;
   }
   const auto pts = EmpiricalFrequencyResponse(
-      t, u, y, LogSpace(2 * std::numbers::pi * 0.3, 2 * std::numbers::pi * 4, 20), 0.01);
+      t, u, y,
+      LogSpace(2 * std::numbers::pi * 0.3, 2 * std::numbers::pi * 4, 20), 0.01);
   double p[2] = {1.0, 0.1}, d[1] = {0.0};
   ceres::Problem problem;
   for (const auto& q : pts) {
-    problem.AddResidualBlock(FirstOrderFrequencyResidual::Create(q.w, q.re, q.im, q.sigma),
-                             nullptr, p, d);
+    problem.AddResidualBlock(
+        FirstOrderFrequencyResidual::Create(q.w, q.re, q.im, q.sigma), nullptr,
+        p, d);
   }
   problem.SetParameterLowerBound(d, 0, 0.0);
   const FitResult r = Solve(problem, {{p, 2, {"K", "tau"}}, {d, 1, {"delay"}}});

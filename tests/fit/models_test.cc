@@ -47,7 +47,8 @@ TEST(FitModels, SecondOrderOverdampedIsFiniteForLongTimes) {
   const double wn = 5.0, zeta = 2.0, t = 0.4;
   const double p1 = -wn * (zeta - std::sqrt(zeta * zeta - 1));
   const double p2 = -wn * (zeta + std::sqrt(zeta * zeta - 1));
-  const double ref = 1.0 + (p2 * std::exp(p1 * t) - p1 * std::exp(p2 * t)) / (p1 - p2);
+  const double ref =
+      1.0 + (p2 * std::exp(p1 * t) - p1 * std::exp(p2 * t)) / (p1 - p2);
   EXPECT_NEAR(SecondOrderUnitStep(t, wn, zeta), ref, 1e-12);
 }
 

@@ -28,13 +28,15 @@ TEST_F(ThrustStandTest, SensorReadsTheThrustOfFourMotors) {
   // after 0.5 s (7 tau) at the first level the weld stand's force sensor
   // shows 4 F(5000) (the weight is carried by the weld, not in the reading);
   // the weld's compliance leaves less than 1e-6 N
-  const double f = 4 * (cf::kThrustA * 5000.0 * 5000.0 + cf::kThrustB * 5000.0 + cf::kThrustC);
+  const double f = 4 * (cf::kThrustA * 5000.0 * 5000.0 + cf::kThrustB * 5000.0 +
+                        cf::kThrustC);
   EXPECT_NEAR(rec_->value.front(), f, 1e-6);
 }
 
 TEST_F(ThrustStandTest, NoiseFreeFitRecoversFoersterAndMotorTau) {
   const ThrustStandConfig cfg;
-  const fit::FitResult r = FitThrustStand(rec_->input, rec_->t, rec_->value, 1e-3);
+  const fit::FitResult r =
+      FitThrustStand(rec_->input, rec_->t, rec_->value, 1e-3);
   ASSERT_TRUE(r.covariance_ok);
   // the recorded force is the model (quadratic map through an Euler-integrated
   // first-order lag) exactly, so only solver tolerance and the weld's
@@ -47,7 +49,8 @@ TEST_F(ThrustStandTest, NoiseFreeFitRecoversFoersterAndMotorTau) {
   const double tau_eff = -cfg.dt / std::log(1.0 - cfg.dt / cf::kMotorTau);
   EXPECT_NEAR(r.value[3], tau_eff, 1e-6 * tau_eff);
   EXPECT_GT(std::abs(r.value[3] - cf::kMotorTau), 1e-4);
-  EXPECT_NEAR(EulerFilterTau(r.value[3], cfg.dt), cf::kMotorTau, 1e-6 * cf::kMotorTau);
+  EXPECT_NEAR(EulerFilterTau(r.value[3], cfg.dt), cf::kMotorTau,
+              1e-6 * cf::kMotorTau);
 }
 
 TEST_F(ThrustStandTest, NoisyAndOutlierFitsStayWithinTheirSigmas) {
@@ -75,8 +78,9 @@ TEST(YawStandTest, KappaMatchesThrustToTorque) {
   const YawStandConfig cfg;
   const StandRecord r = RunYawStand(cfg);
   const double map[3] = {cf::kThrustA, cf::kThrustB, cf::kThrustC};
-  const fit::FitResult k = FitYawTorque(r.t, r.value, 0.01, r.input.times[0], 0.8,
-                                        cfg.base_pwm, cfg.delta_pwm, map, cf::kIzz);
+  const fit::FitResult k =
+      FitYawTorque(r.t, r.value, 0.01, r.input.times[0], 0.8, cfg.base_pwm,
+                   cfg.delta_pwm, map, cf::kIzz);
   // after 0.8 s (11 tau) the lag transient is below 2e-5 of the torque;
   // the bearing is frictionless and Izz exact: 1e-4 relative covers both
   EXPECT_NEAR(k.value[1], cf::kThrustToTorque, 1e-4 * cf::kThrustToTorque);
@@ -89,7 +93,8 @@ TEST(HoverTest, MassFromHoverThrustMatchesModelMass) {
   int n = 0;
   for (size_t i = 0; i < r.t.size(); ++i) {
     if (r.t[i] <= 6.0) continue;
-    for (double q : r.pwm[i]) sum += (cf::kThrustA * q + cf::kThrustB) * q + cf::kThrustC;
+    for (double q : r.pwm[i])
+      sum += (cf::kThrustA * q + cf::kThrustB) * q + cf::kThrustC;
     ++n;
   }
   const fit::FitResult m = FitHoverMass({sum / n}, 1e-4, cf::kGravity);

@@ -35,25 +35,30 @@ TEST(Flocking, SigmaNormAndItsGradient) {
   EXPECT_EQ(SigmaNorm(Eigen::Vector3d::Zero(), eps), 0.0);
   const Eigen::Vector3d z(0.3, -0.7, 1.1);
   // (sqrt(1 + eps |z|^2) - 1) / eps
-  EXPECT_NEAR(SigmaNorm(z, eps), (std::sqrt(1 + eps * z.squaredNorm()) - 1) / eps, 1e-15);
+  EXPECT_NEAR(SigmaNorm(z, eps),
+              (std::sqrt(1 + eps * z.squaredNorm()) - 1) / eps, 1e-15);
   // gradient = sigma_eps(z), checked by central differences: truncation
   // O(h^2 |f'''|) ~ 1e-12 and rounding eps_mach / h ~ 1e-10 for h = 1e-6
   const double hh = 1e-6;
   for (int k = 0; k < 3; ++k) {
     Eigen::Vector3d d = Eigen::Vector3d::Zero();
     d[k] = hh;
-    const double num = (SigmaNorm(z + d, eps) - SigmaNorm(z - d, eps)) / (2 * hh);
+    const double num =
+        (SigmaNorm(z + d, eps) - SigmaNorm(z - d, eps)) / (2 * hh);
     EXPECT_NEAR(num, SigmaGrad(z, eps)[k], 1e-9);
   }
   // the gradient is bounded by 1/sqrt(eps) (the reason for the sigma-norm)
-  EXPECT_LT(SigmaGrad(Eigen::Vector3d(1e6, 0, 0), eps).norm(), 1 / std::sqrt(eps));
+  EXPECT_LT(SigmaGrad(Eigen::Vector3d(1e6, 0, 0), eps).norm(),
+            1 / std::sqrt(eps));
 }
 
 TEST(Flocking, ActionFunctions) {
   const double d_beta = SigmaNorm(0.4, 0.1), h = 0.9;
-  for (double z = 0.0; z < d_beta; z += d_beta / 50) EXPECT_LT(PhiBeta(z, d_beta, h), 0.0);
+  for (double z = 0.0; z < d_beta; z += d_beta / 50)
+    EXPECT_LT(PhiBeta(z, d_beta, h), 0.0);
   EXPECT_NEAR(PhiBeta(d_beta, d_beta, h), 0.0, 1e-15);
-  for (double z : {1.0001 * d_beta, 2 * d_beta, 10.0}) EXPECT_EQ(PhiBeta(z, d_beta, h), 0.0);
+  for (double z : {1.0001 * d_beta, 2 * d_beta, 10.0})
+    EXPECT_EQ(PhiBeta(z, d_beta, h), 0.0);
   // stronger repulsion closer in: phi_beta increases on [0, d_beta]
   for (double z = 0.0; z + 0.01 < d_beta; z += 0.01) {
     EXPECT_LE(PhiBeta(z, d_beta, h), PhiBeta(z + 0.01, d_beta, h) + 1e-15);
@@ -83,7 +88,8 @@ TEST(Flocking, CorrectionPushesApartAndMatchesVelocities) {
   // value: c1 phi_beta(z) n + c2 b (v1 - v0)
   const double z = SigmaNorm(0.2, p.eps), db = SigmaNorm(p.d, p.eps);
   const double n = SigmaGrad(Eigen::Vector3d(0.2, 0, 0), p.eps).x();
-  EXPECT_NEAR(u[0].x(), p.c1 * PhiBeta(z, db, p.h) * n + p.c2 * Bump(z / db, p.h) * -0.2,
+  EXPECT_NEAR(u[0].x(),
+              p.c1 * PhiBeta(z, db, p.h) * n + p.c2 * Bump(z / db, p.h) * -0.2,
               1e-14);
   // beyond d' nothing acts
   const auto far = FlockingCorrection({{0, 0, 1}, {0.41, 0, 1}}, v, p);

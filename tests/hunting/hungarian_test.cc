@@ -45,7 +45,8 @@ TEST(Hungarian, MatchesBruteForceOnRandomMatrices) {
       }
       const Assignment a = SolveAssignment(c);
       // costs are sums of <= 8 numbers of size ~1: 1e-12 is rounding only
-      EXPECT_NEAR(a.cost, BruteForce(c), 1e-12) << "n=" << n << " trial " << trial;
+      EXPECT_NEAR(a.cost, BruteForce(c), 1e-12)
+          << "n=" << n << " trial " << trial;
       EXPECT_NEAR(a.cost, AssignmentCost(c, a.col_of_row), 1e-12);
     }
   }

@@ -65,9 +65,11 @@ TEST(OnlineLookAhead, SpeedLimitedAgentConverges) {
   for (double a1 : {0.02, 0.1, 0.5}) {
     for (double a2 : {0.02, 0.1, 0.5}) {
       for (int i = 0; i < 4; ++i) {
-        Eigen::Vector3d p = t - 3.0 * (verts[(i + 2) % 4] - t);  // far, off-side
-        for (int k = 0; k < 3000; ++k) {  // 30 s
-          const Eigen::Vector3d d = OnlineLookAhead(p, verts[i], t, {a1, a2}) - p;
+        Eigen::Vector3d p =
+            t - 3.0 * (verts[(i + 2) % 4] - t);  // far, off-side
+        for (int k = 0; k < 3000; ++k) {         // 30 s
+          const Eigen::Vector3d d =
+              OnlineLookAhead(p, verts[i], t, {a1, a2}) - p;
           const double step = std::min(d.norm(), v_max * dt);
           if (d.norm() > 0) p += step * d.normalized();
         }

@@ -31,7 +31,8 @@ void ExpectRegular(const std::vector<Eigen::Vector3d>& v, Solid s,
   // many as the solid has, each vertex with the same valence
   double dmin = 1e9;
   for (size_t i = 0; i < v.size(); ++i) {
-    for (size_t j = i + 1; j < v.size(); ++j) dmin = std::min(dmin, (v[i] - v[j]).norm());
+    for (size_t j = i + 1; j < v.size(); ++j)
+      dmin = std::min(dmin, (v[i] - v[j]).norm());
   }
   EXPECT_NEAR(dmin, EdgeLength(s, l), kTol) << SolidName(s);
   int edges = 0;
@@ -57,7 +58,8 @@ TEST(Platonic, EverySolidIsRegularInEveryOrientation) {
   for (Solid s : kAll) {
     for (auto o : {SolidOrientation::kCanonical, SolidOrientation::kVertexUp,
                    SolidOrientation::kFaceDown}) {
-      ExpectRegular(SolidVertices(s, target, l, SolidRotation(s, o, 0.4)), s, target, l);
+      ExpectRegular(SolidVertices(s, target, l, SolidRotation(s, o, 0.4)), s,
+                    target, l);
     }
   }
 }
@@ -66,11 +68,14 @@ TEST(Platonic, OrientationOptions) {
   const Eigen::Vector3d t(0, 0, 2);
   for (Solid s : kAll) {
     // vertex up: vertex 0 straight above the target
-    const auto up = SolidVertices(s, t, 1.0, SolidRotation(s, SolidOrientation::kVertexUp));
-    EXPECT_LT((up[0] - (t + Eigen::Vector3d::UnitZ())).norm(), kTol) << SolidName(s);
+    const auto up =
+        SolidVertices(s, t, 1.0, SolidRotation(s, SolidOrientation::kVertexUp));
+    EXPECT_LT((up[0] - (t + Eigen::Vector3d::UnitZ())).norm(), kTol)
+        << SolidName(s);
     // face down: the lowest vertices share one height and form a face
     // (3, 4 or 5 of them, by the solid's face size)
-    const auto fd = SolidVertices(s, t, 1.0, SolidRotation(s, SolidOrientation::kFaceDown));
+    const auto fd =
+        SolidVertices(s, t, 1.0, SolidRotation(s, SolidOrientation::kFaceDown));
     double zmin = 1e9;
     for (const auto& p : fd) zmin = std::min(zmin, p.z());
     int low = 0;
@@ -97,7 +102,8 @@ TEST(Platonic, CountsAndErrors) {
   EXPECT_EQ(SolidForCount(12), Solid::kIcosahedron);
   EXPECT_EQ(SolidForCount(20), Solid::kDodecahedron);
   EXPECT_THROW(SolidForCount(5), pg::Error);
-  EXPECT_THROW(SolidVertices(Solid::kCube, Eigen::Vector3d::Zero(), 0.0), pg::Error);
+  EXPECT_THROW(SolidVertices(Solid::kCube, Eigen::Vector3d::Zero(), 0.0),
+               pg::Error);
 }
 
 }  // namespace

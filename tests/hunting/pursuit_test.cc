@@ -28,8 +28,9 @@ TEST(ArcWaypoints, CirclesAndRaysOfTheSeedConstruction) {
     // i-th circle: radius linear from |a| to |v|
     EXPECT_NEAR(r.norm(), a.norm() + (v.norm() - a.norm()) * i / n, 1e-12);
     // i-th dashed line: angle i theta / n from a, in the agent-vertex plane
-    EXPECT_NEAR(std::acos(std::clamp(r.normalized().dot(a.normalized()), -1.0, 1.0)),
-                theta * i / n, 1e-9);  // acos near 0 loses ~sqrt(eps)
+    EXPECT_NEAR(
+        std::acos(std::clamp(r.normalized().dot(a.normalized()), -1.0, 1.0)),
+        theta * i / n, 1e-9);  // acos near 0 loses ~sqrt(eps)
     EXPECT_NEAR(r.dot(normal), 0.0, 1e-12);
   }
   EXPECT_EQ(w.back(), vertex);
@@ -45,7 +46,8 @@ TEST(ArcWaypoints, CirclesAndRaysOfTheSeedConstruction) {
 
 TEST(ArcWaypoints, OppositeSideGoesOverOrUnderTheTarget) {
   const Eigen::Vector3d t(0, 0, 1);
-  const auto w = ArcWaypoints(t + Eigen::Vector3d(1, 0, 0), t + Eigen::Vector3d(-1, 0, 0), t, 4);
+  const auto w = ArcWaypoints(t + Eigen::Vector3d(1, 0, 0),
+                              t + Eigen::Vector3d(-1, 0, 0), t, 4);
   // halfway (i = 2) the point is a quarter turn round, on the vertical
   // (horizontal rotation axis), radius 1
   EXPECT_NEAR(std::abs(w[1].z() - t.z()), 1.0, 1e-12);

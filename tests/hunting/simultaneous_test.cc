@@ -64,10 +64,12 @@ TEST(TimedArc, FollowsTheDesignOneCurveWithConsistentDerivatives) {
 TEST(Simultaneous, CommonArrivalTimeWithinLimits) {
   const Eigen::Vector3d t(0, 0, 1.5);
   const auto v = SolidVertices(Solid::kOctahedron, t, 0.6);
-  const std::vector<Eigen::Vector3d> h{
-      t + Eigen::Vector3d(2.0, 0.1, 0.0), t + Eigen::Vector3d(-0.9, 0.2, 0.1),
-      t + Eigen::Vector3d(0.1, 1.2, -0.2), t + Eigen::Vector3d(0.3, -2.5, 0.3),
-      t + Eigen::Vector3d(0.2, 0.1, 1.0), t + Eigen::Vector3d(-0.1, -0.3, -1.1)};
+  const std::vector<Eigen::Vector3d> h{t + Eigen::Vector3d(2.0, 0.1, 0.0),
+                                       t + Eigen::Vector3d(-0.9, 0.2, 0.1),
+                                       t + Eigen::Vector3d(0.1, 1.2, -0.2),
+                                       t + Eigen::Vector3d(0.3, -2.5, 0.3),
+                                       t + Eigen::Vector3d(0.2, 0.1, 1.0),
+                                       t + Eigen::Vector3d(-0.1, -0.3, -1.1)};
   SimultaneousParams p;
   p.v_max = 0.5;
   p.a_max = 1.0;
@@ -75,7 +77,8 @@ TEST(Simultaneous, CommonArrivalTimeWithinLimits) {
   // each hunter alone would need a different time: the scaling is needed
   std::vector<double> own;
   for (int i = 0; i < 6; ++i) {
-    own.push_back(MinArcDuration(h[i], v[plan.vertex_of_hunter[i]], t, p.v_max, p.a_max));
+    own.push_back(
+        MinArcDuration(h[i], v[plan.vertex_of_hunter[i]], t, p.v_max, p.a_max));
   }
   const auto [lo, hi] = std::minmax_element(own.begin(), own.end());
   EXPECT_GT(*hi / *lo, 2.0);
@@ -110,15 +113,18 @@ TEST(Simultaneous, CommonArrivalTimeWithinLimits) {
 TEST(Simultaneous, DownwashRepairBySwap) {
   const Eigen::Vector3d t(0, 0, 1.5);
   const auto v = SolidVertices(Solid::kTetrahedron, t, 0.6);
-  const std::vector<Eigen::Vector3d> h{{0.360, -1.421, 1.150}, {0.749, -0.659, 1.406},
-                                       {-0.261, 0.866, 1.882}, {0.679, -0.312, 0.971}};
+  const std::vector<Eigen::Vector3d> h{{0.360, -1.421, 1.150},
+                                       {0.749, -0.659, 1.406},
+                                       {-0.261, 0.866, 1.882},
+                                       {0.679, -0.312, 0.971}};
   const SimultaneousPlan plan = PlanSimultaneous(h, v, t);
   EXPECT_GT(plan.hungarian_downwash.exposure_s, 0.5);
   EXPECT_GT(plan.hungarian_downwash.pairs, 0);
   EXPECT_EQ(plan.downwash.exposure_s, 0.0);
   EXPECT_EQ(plan.swaps, 1);
   EXPECT_GT(plan.angle_cost, plan.hungarian_cost);  // paid for in angle cost
-  EXPECT_LE(plan.angle_cost - plan.hungarian_cost, SimultaneousParams{}.max_cost_increase);
+  EXPECT_LE(plan.angle_cost - plan.hungarian_cost,
+            SimultaneousParams{}.max_cost_increase);
   // no budget: the Hungarian assignment is kept
   SimultaneousParams strict;
   strict.max_cost_increase = 0.0;
@@ -135,7 +141,8 @@ TEST(Simultaneous, RepairNeverHurtsOnRandomStarts) {
   double before = 0, after = 0;
   for (int trial = 0; trial < 40; ++trial) {
     std::vector<Eigen::Vector3d> h;
-    for (int i = 0; i < 4; ++i) h.push_back(t + Eigen::Vector3d(u(rng), u(rng), 0.6 * u(rng)));
+    for (int i = 0; i < 4; ++i)
+      h.push_back(t + Eigen::Vector3d(u(rng), u(rng), 0.6 * u(rng)));
     const SimultaneousPlan plan = PlanSimultaneous(h, v, t);
     EXPECT_LE(plan.downwash.exposure_s, plan.hungarian_downwash.exposure_s);
     EXPECT_LE(plan.angle_cost - plan.hungarian_cost, 0.5 + 1e-12);

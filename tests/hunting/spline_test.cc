@@ -23,7 +23,8 @@ Eigen::Vector3d CubicDd(double t) { return {-1.0 + 1.8 * t, -1.2 * t, 0.8}; }
 
 TEST(CubicSpline, NotAKnotReproducesACubicExactly) {
   // uneven knots, as an irregular waypoint stream would give
-  const std::vector<double> t{0.0, 0.1, 0.25, 0.3, 0.5, 0.65, 0.8, 0.9, 1.0, 1.2};
+  const std::vector<double> t{0.0,  0.1, 0.25, 0.3, 0.5,
+                              0.65, 0.8, 0.9,  1.0, 1.2};
   std::vector<Eigen::Vector3d> p;
   for (double ti : t) p.push_back(Cubic(ti));
   const CubicSpline s(t, p);
@@ -43,14 +44,18 @@ TEST(CubicSpline, NotAKnotReproducesACubicExactly) {
 
 TEST(CubicSpline, LowKnotCountsAndErrors) {
   // two knots: the line; three knots: the parabola through them
-  const CubicSpline line({0.0, 2.0}, {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(2, 4, 6)});
+  const CubicSpline line({0.0, 2.0},
+                         {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(2, 4, 6)});
   EXPECT_LT((line.At(0.5).p - Eigen::Vector3d(0.5, 1, 1.5)).norm(), 1e-15);
   EXPECT_LT((line.At(1.3).v - Eigen::Vector3d(1, 2, 3)).norm(), 1e-15);
-  auto par = [](double t) { return Eigen::Vector3d(t * t, 1 - t, 3 * t * t - t); };
+  auto par = [](double t) {
+    return Eigen::Vector3d(t * t, 1 - t, 3 * t * t - t);
+  };
   const CubicSpline p3({0.0, 0.4, 1.0}, {par(0.0), par(0.4), par(1.0)});
   EXPECT_LT((p3.At(0.7).p - par(0.7)).norm(), 1e-14);
   EXPECT_THROW(CubicSpline({0.0}, {Eigen::Vector3d::Zero()}), pg::Error);
-  EXPECT_THROW(CubicSpline({0.0, 0.0}, {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}),
+  EXPECT_THROW(CubicSpline({0.0, 0.0},
+                           {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}),
                pg::Error);
 }
 
@@ -58,7 +63,8 @@ TEST(CubicSpline, VelocityAndAccelerationAreContinuousAtKnots) {
   // rough data (not a polynomial): jumps across knots would show as O(1)
   const std::vector<double> t{0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
   std::vector<Eigen::Vector3d> p;
-  for (double ti : t) p.emplace_back(std::sin(ti), std::cos(2 * ti), ti * ti * 0.1);
+  for (double ti : t)
+    p.emplace_back(std::sin(ti), std::cos(2 * ti), ti * ti * 0.1);
   const CubicSpline s(t, p);
   for (size_t i = 1; i + 1 < t.size(); ++i) {
     const double e = 1e-9;  // one-sided evaluations

@@ -36,7 +36,9 @@ TrackerReference Hover(double z = 1.0) {
 }
 
 // model input (u_phi, u_theta) the tracker commands, back in the seed's signs
-Eigen::Vector2d ModelInput(const TrackerCommand& c) { return {c.roll_deg, -c.pitch_deg}; }
+Eigen::Vector2d ModelInput(const TrackerCommand& c) {
+  return {c.roll_deg, -c.pitch_deg};
+}
 
 std::vector<std::complex<double>> Sorted(const Eigen::VectorXcd& v) {
   std::vector<std::complex<double>> s(v.data(), v.data() + v.size());
@@ -61,14 +63,16 @@ TEST(HunterTracker, ClosedLoopPolesAreTheLinsysOnes) {
       m.col(j) = ModelInput(tr.Update(ToState(x), Hover())) / 1e-3;
     }
     const linsys::AttitudeChain chain = linsys::ComputeAttitudeChain();
-    const Eigen::MatrixXd& k = discrete ? chain.lqr_discrete.k : chain.lqr_continuous.k;
+    const Eigen::MatrixXd& k =
+        discrete ? chain.lqr_discrete.k : chain.lqr_continuous.k;
     // u = -K x, with the roll/pitch signs undone (exact: a linear map)
     EXPECT_LT((m + k).norm(), 1e-9 * k.norm()) << discrete;
     const auto& sys = chain.six_state_d;
     const Eigen::VectorXcd poles = (sys.a + sys.b * m).eigenvalues();
     const auto got = Sorted(poles);
-    const auto want = Sorted(discrete ? chain.lqr_discrete.closed_loop_poles
-                                      : (sys.a - sys.b * k).eigenvalues().eval());
+    const auto want =
+        Sorted(discrete ? chain.lqr_discrete.closed_loop_poles
+                        : (sys.a - sys.b * k).eigenvalues().eval());
     ASSERT_EQ(got.size(), 6u);
     for (size_t i = 0; i < 6; ++i) {
       // the critically damped design has near-double poles, which move by
@@ -100,7 +104,8 @@ TEST(HunterTracker, SignsFollowTheFirmware) {
   EXPECT_NEAR(c.pitch_deg, 0.0, 1e-9);
   // commands are clamped
   x << 5.0, 0, 0, 0, 0, 0;
-  EXPECT_EQ(tr.Update(ToState(x), Hover()).pitch_deg, TrackerParams{}.rp_limit_deg);
+  EXPECT_EQ(tr.Update(ToState(x), Hover()).pitch_deg,
+            TrackerParams{}.rp_limit_deg);
 }
 
 TEST(HunterTracker, AccelerationFeedForward) {
@@ -126,7 +131,8 @@ TEST(HunterTracker, TracksAStepOnTheModel) {
   double max_tilt = 0.0;
   for (int k = 0; k < 1000; ++k) {  // 10 s
     const TrackerCommand c = tr.Update(ToState(x), Hover());
-    max_tilt = std::max({max_tilt, std::abs(c.roll_deg), std::abs(c.pitch_deg)});
+    max_tilt =
+        std::max({max_tilt, std::abs(c.roll_deg), std::abs(c.pitch_deg)});
     x = sys.a * x + sys.b * ModelInput(c);
   }
   // critically damped design settles in ~3 s; 1 mm at 10 s leaves margin

@@ -43,7 +43,8 @@ TEST(CsvLogTest, RoundTripsExactlyWithDecimation) {
   EXPECT_EQ(t.rows[3][0], 9 * 0.1);
   // no temporary file is left behind
   int files = 0;
-  for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
+  for (const auto& e : fs::directory_iterator(dir))
+    files += e.is_regular_file();
   EXPECT_EQ(files, 1);
   fs::remove_all(dir);
 }

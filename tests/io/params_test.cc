@@ -57,7 +57,8 @@ TEST(ParamsTest, SetParsesEveryType) {
 
 TEST(ParamsTest, UnknownKeyIsNamedWithTheValidKeys) {
   ParamSet p = Example();
-  const std::string msg = ErrorOf([&] { p.SetAssignment("ball.sped=3", "--set"); });
+  const std::string msg =
+      ErrorOf([&] { p.SetAssignment("ball.sped=3", "--set"); });
   EXPECT_THAT(msg, HasSubstr("'ball.sped'"));
   EXPECT_THAT(msg, HasSubstr("ball.speed"));
   EXPECT_THAT(msg, HasSubstr("--set"));
@@ -100,21 +101,26 @@ TEST(ParamsTest, TomlRoundTripReproducesEveryValue) {
 
 TEST(ParamsTest, TomlErrorsNameFileAndKey) {
   ParamSet p = Example();
-  const std::string bad_syntax = WriteTemp("pg_bad_syntax.toml", "[ball\nspeed = 3\n");
+  const std::string bad_syntax =
+      WriteTemp("pg_bad_syntax.toml", "[ball\nspeed = 3\n");
   EXPECT_THAT(ErrorOf([&] { p.LoadToml(bad_syntax); }), HasSubstr(bad_syntax));
-  const std::string unknown = WriteTemp("pg_unknown.toml", "[ball]\nspeeed = 3\n");
+  const std::string unknown =
+      WriteTemp("pg_unknown.toml", "[ball]\nspeeed = 3\n");
   const std::string msg = ErrorOf([&] { p.LoadToml(unknown); });
   EXPECT_THAT(msg, HasSubstr(unknown));
   EXPECT_THAT(msg, HasSubstr("'ball.speeed'"));
-  const std::string wrong_type = WriteTemp("pg_wrong.toml", "[ball]\nspeed = \"x\"\n");
-  EXPECT_THAT(ErrorOf([&] { p.LoadToml(wrong_type); }), HasSubstr("'ball.speed'"));
+  const std::string wrong_type =
+      WriteTemp("pg_wrong.toml", "[ball]\nspeed = \"x\"\n");
+  EXPECT_THAT(ErrorOf([&] { p.LoadToml(wrong_type); }),
+              HasSubstr("'ball.speed'"));
   EXPECT_THAT(ErrorOf([&] { p.LoadToml("missing/config.toml"); }),
               HasSubstr("missing/config.toml"));
   // integers are accepted where numbers are expected
   const std::string ok = WriteTemp("pg_ok.toml", "[ball]\nspeed = 3\n");
   p.LoadToml(ok);
   EXPECT_EQ(p.GetDouble("ball.speed"), 3.0);
-  for (const auto& f : {bad_syntax, unknown, wrong_type, ok}) std::filesystem::remove(f);
+  for (const auto& f : {bad_syntax, unknown, wrong_type, ok})
+    std::filesystem::remove(f);
 }
 
 TEST(ParamsTest, HelpListsEveryKeyWithDefault) {

@@ -99,7 +99,7 @@ TEST_F(AttitudeChainTest, FirstOrderReduction) {
   ExpectPrinted(std::abs(s.b(0, 0)), 2.416, 3, "|B|");
   ExpectPrinted(std::abs(s.c(0, 0)), 2.416, 3, "|C|");
   EXPECT_GT(s.b(0, 0) * s.c(0, 0), 0.0);  // seed: both negative
-  EXPECT_EQ(s.d(0, 0), 0.0);               // truncation, not MatchDC
+  EXPECT_EQ(s.d(0, 0), 0.0);              // truncation, not MatchDC
   ExpectPrinted(exact_->first_tf.num()[0], 5.836, 3, "tf num");
   ExpectPrinted(exact_->first_tf.den()[1], 5.316, 3, "tf den");
   // phi' = -5.3155 phi + 5.8363 u, and its average 5.5759
@@ -119,7 +119,8 @@ TEST_F(AttitudeChainTest, FirstOrderRiseTimeAndDelay) {
                  Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 1)};
   EXPECT_NEAR(StepInfo(avg).rise_time, 0.4, 0.05);
   // "max diff in time delay ~ 2 ms"
-  const AttitudeModelSeries b = AttitudeBode(*exact_, LogSpace(1e-2, 1e3, 5001));
+  const AttitudeModelSeries b =
+      AttitudeBode(*exact_, LogSpace(1e-2, 1e3, 5001));
   const double d_trunc = MaxDelayDifference(b.bode[0], b.bode[1]);
   const double d_avg = MaxDelayDifference(b.bode[0], b.bode[2]);
   EXPECT_NEAR(d_trunc, 0.002, 0.0005);
@@ -216,8 +217,9 @@ TEST_F(AttitudeChainTest, SecondOrderCanonicalFormMatlabScaling) {
   // seed: A = [-8.149 -4.66; 8 0], B = [8; 0], C = [0 0.5825; 4.66 0]. This
   // is our companion form after MATLAB ss()'s diagonal power-of-two scaling
   // x = diag(1/8, 1/64) z.
-  const StateSpace s = Similarity(seed_->second_design_canonical,
-                                  Eigen::Vector2d(1.0 / 8, 1.0 / 64).asDiagonal());
+  const StateSpace s =
+      Similarity(seed_->second_design_canonical,
+                 Eigen::Vector2d(1.0 / 8, 1.0 / 64).asDiagonal());
   ExpectPrinted(s.a(0, 0), -8.149, 3, "A11");
   ExpectPrinted(s.a(0, 1), -4.66, 2, "A12");
   ExpectPrinted(s.a(1, 0), 8, 4, "A21");
@@ -235,10 +237,14 @@ TEST_F(AttitudeChainTest, SixStateDiscretisation) {
   const StateSpace& d = exact_->six_state_d;
   EXPECT_DOUBLE_EQ(d.ts, 0.01);
   // printed non-zero entries (row, col, value, decimals)
-  struct E { int r, c; double v; int k; };
-  const E ad[] = {{0, 0, 1, 4},      {0, 2, 0.01, 4},       {1, 1, 1, 4},
-                  {1, 3, 0.01, 4},   {2, 2, 1, 4},          {2, 5, 0.001665, 6},
-                  {3, 3, 1, 4},      {3, 4, -0.001665, 6},  {4, 4, 0.9458, 4},
+  struct E {
+    int r, c;
+    double v;
+    int k;
+  };
+  const E ad[] = {{0, 0, 1, 4},     {0, 2, 0.01, 4},      {1, 1, 1, 4},
+                  {1, 3, 0.01, 4},  {2, 2, 1, 4},         {2, 5, 0.001665, 6},
+                  {3, 3, 1, 4},     {3, 4, -0.001665, 6}, {4, 4, 0.9458, 4},
                   {5, 5, 0.9458, 4}};
   Eigen::MatrixXd printed = Eigen::MatrixXd::Zero(6, 6);
   for (const E& e : ad) {
@@ -262,12 +268,17 @@ TEST_F(AttitudeChainTest, SixStateDiscretisation) {
 
 TEST_F(AttitudeChainTest, EightStateDiscretisation) {
   const StateSpace& d = seed_->eight_state_d;
-  struct E { int r, c; double v; int k; };
+  struct E {
+    int r, c;
+    double v;
+    int k;
+  };
   // the OCR drops the minus of Ad(ydot, phi); y'' = -g phi requires it
-  const E ad[] = {{2, 5, 0.001711, 6},   {3, 4, -0.001711, 6}, {4, 4, 0.9982, 4},
-                  {4, 6, 0.009597, 6},   {5, 5, 0.9982, 4},    {5, 7, 0.009597, 6},
-                  {6, 4, -0.3578, 4},    {6, 6, 0.92, 2},      {7, 5, -0.3578, 4},
-                  {7, 7, 0.92, 2},       {0, 2, 0.01, 4},      {1, 3, 0.01, 4}};
+  const E ad[] = {
+      {2, 5, 0.001711, 6}, {3, 4, -0.001711, 6}, {4, 4, 0.9982, 4},
+      {4, 6, 0.009597, 6}, {5, 5, 0.9982, 4},    {5, 7, 0.009597, 6},
+      {6, 4, -0.3578, 4},  {6, 6, 0.92, 2},      {7, 5, -0.3578, 4},
+      {7, 7, 0.92, 2},     {0, 2, 0.01, 4},      {1, 3, 0.01, 4}};
   for (const E& e : ad) {
     ExpectPrinted(d.a(e.r, e.c), e.v, e.k, "Ad8");
     // the exact design gives the same printed digits
@@ -292,10 +303,11 @@ TEST_F(AttitudeChainTest, LqrGainIsTheContinuousOne) {
     for (int j = 0; j < 6; ++j) ExpectPrinted(k(i, j), seed(i, j), 4, "K");
   }
   const auto& l = exact_->lqr_continuous;
-  EXPECT_LT(CareResidual(exact_->six_state.a, exact_->six_state.b,
-                         exact_->params.q_diag.asDiagonal(),
-                         Eigen::MatrixXd(exact_->params.r_diag.asDiagonal()), l.x),
-            1e-13);
+  EXPECT_LT(
+      CareResidual(exact_->six_state.a, exact_->six_state.b,
+                   exact_->params.q_diag.asDiagonal(),
+                   Eigen::MatrixXd(exact_->params.r_diag.asDiagonal()), l.x),
+      1e-13);
   // dlqr on the dt = 0.01 model (the seed's written DARE) gives a different,
   // 2-3% smaller gain, so the printed K is not from it
   const Eigen::MatrixXd& kd = exact_->lqr_discrete.k;
@@ -321,7 +333,7 @@ TEST_F(AttitudeChainTest, PlotDataShapes) {
   ASSERT_EQ(static_cast<int>(s.y.size()), kAttitudeModelCount);
   // samples are exact ZOH values of the continuous responses
   EXPECT_NEAR(s.y[0].back(), StepValueAt(exact_->outer_ss, 3.0)[0], 1e-12);
-  EXPECT_NEAR(s.y[2].back(), 1.0, 1e-6);   // averaged: no steady-state error
+  EXPECT_NEAR(s.y[2].back(), 1.0, 1e-6);  // averaged: no steady-state error
   EXPECT_NEAR(s.y[1].back(), 5.8363 / 5.3155, 1e-4);  // truncated: 1.098
   // lqr regulation from a 1 m offset in x converges
   Eigen::VectorXd x0 = Eigen::VectorXd::Zero(6);

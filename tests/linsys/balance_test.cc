@@ -19,25 +19,29 @@ TEST(LyapunovTest, ScalarAndResidual) {
                                           Eigen::MatrixXd::Constant(1, 1, 6.0));
   EXPECT_NEAR(x(0, 0), 1.0, 1e-15);
   // complex eigenvalues, non-symmetric q
-  const Eigen::Matrix3d a = (Eigen::Matrix3d() << -1, 4, 0, -4, -1, 1, 0, 0, -2).finished();
-  const Eigen::Matrix3d q = (Eigen::Matrix3d() << 2, 1, 0, 0, 3, 1, 1, 0, 1).finished();
+  const Eigen::Matrix3d a =
+      (Eigen::Matrix3d() << -1, 4, 0, -4, -1, 1, 0, 0, -2).finished();
+  const Eigen::Matrix3d q =
+      (Eigen::Matrix3d() << 2, 1, 0, 0, 3, 1, 1, 0, 1).finished();
   const Eigen::MatrixXd y = SolveLyapunov(a, q);
   EXPECT_LT((a * y + y * a.transpose() + q).norm(), 1e-13);
   EXPECT_THROW(SolveLyapunov((Eigen::Matrix2d() << 0, 1, -1, 0).finished(),
-                             Eigen::Matrix2d::Identity()), pg::Error);
+                             Eigen::Matrix2d::Identity()),
+               pg::Error);
 }
 
 TEST(BalanceTest, FirstOrderHankelValue) {
   // b/(s + a): hsv = |b| / (2 a)
-  const Eigen::VectorXd hsv =
-      HankelSingularValues(Ss(Eigen::VectorXd::Constant(1, 3.0), Eigen::Vector2d(1, 2)));
+  const Eigen::VectorXd hsv = HankelSingularValues(
+      Ss(Eigen::VectorXd::Constant(1, 3.0), Eigen::Vector2d(1, 2)));
   ASSERT_EQ(hsv.size(), 1);
   EXPECT_NEAR(hsv[0], 0.75, 1e-15);
 }
 
 TEST(BalanceTest, AllPassHasUnitHankelValues) {
   // every hsv of a stable all-pass system is 1
-  const Eigen::VectorXd h1 = HankelSingularValues(Ss(Eigen::Vector2d(-1, 1), Eigen::Vector2d(1, 1)));
+  const Eigen::VectorXd h1 =
+      HankelSingularValues(Ss(Eigen::Vector2d(-1, 1), Eigen::Vector2d(1, 1)));
   EXPECT_NEAR(h1[0], 1.0, 1e-14);
   const Eigen::VectorXd h2 = HankelSingularValues(
       Ss(Eigen::Vector3d(1, -2, 2), Eigen::Vector3d(1, 2, 2)));
@@ -73,8 +77,9 @@ TEST(BalanceTest, TwoModalStatesClosedForm) {
 
 TEST(BalanceTest, TruncationBoundAndMatchDc) {
   // (s+3)(s+4)(s+6) / ((s+1)(s+2)(s+5)(s+10))
-  const StateSpace s = Ss(Eigen::Vector4d(1, 13, 54, 72),
-                          (Eigen::VectorXd(5) << 1, 18, 97, 180, 100).finished());
+  const StateSpace s =
+      Ss(Eigen::Vector4d(1, 13, 54, 72),
+         (Eigen::VectorXd(5) << 1, 18, 97, 180, 100).finished());
   const Eigen::VectorXd hsv = HankelSingularValues(s);
   for (int r = 1; r < 4; ++r) {
     const double bound = 2.0 * hsv.tail(4 - r).sum();
@@ -83,7 +88,8 @@ TEST(BalanceTest, TruncationBoundAndMatchDc) {
       ASSERT_EQ(red.states(), r);
       // ||G - Gr||_inf <= 2 sum of discarded hsv, checked on a grid
       for (double w : LogSpace(1e-3, 1e3, 400)) {
-        const auto e = FreqResponse(s, {w})[0](0, 0) - FreqResponse(red, {w})[0](0, 0);
+        const auto e =
+            FreqResponse(s, {w})[0](0, 0) - FreqResponse(red, {w})[0](0, 0);
         // (the bound is attained at w -> 0 for this relaxation system)
         EXPECT_LE(std::abs(e), bound * (1 + 1e-7));
       }
@@ -97,11 +103,13 @@ TEST(BalanceTest, TruncationBoundAndMatchDc) {
 }
 
 TEST(BalanceTest, RejectsUnstableAndNonMinimal) {
-  EXPECT_THROW(HankelSingularValues(Ss(Eigen::VectorXd::Ones(1), Eigen::Vector2d(1, -1))),
+  EXPECT_THROW(HankelSingularValues(
+                   Ss(Eigen::VectorXd::Ones(1), Eigen::Vector2d(1, -1))),
                pg::Error);
   // (s + 1)/((s + 1)(s + 2)) in companion form is unobservable
-  EXPECT_THROW(HankelSingularValues(Ss(Eigen::Vector2d(1, 1), Eigen::Vector3d(1, 3, 2))),
-               pg::Error);
+  EXPECT_THROW(
+      HankelSingularValues(Ss(Eigen::Vector2d(1, 1), Eigen::Vector3d(1, 3, 2))),
+      pg::Error);
 }
 
 }  // namespace

@@ -25,7 +25,8 @@ TEST(CareTest, ScalarClosedForm) {
 
 TEST(CareTest, DoubleIntegratorLqrClosedForm) {
   // x'' = u, Q = diag(q1, q2), R = r:
-  // K = [sqrt(q1/r), sqrt(q2/r + 2 sqrt(q1/r))], X = [[k1 k2 r, k1 r], [k1 r, k2 r]]
+  // K = [sqrt(q1/r), sqrt(q2/r + 2 sqrt(q1/r))], X = [[k1 k2 r, k1 r], [k1 r,
+  // k2 r]]
   const double q1 = 4.0, q2 = 1.0, r = 0.25;
   const Eigen::Matrix2d a = (Eigen::Matrix2d() << 0, 1, 0, 0).finished();
   const Eigen::Vector2d b(0, 1);
@@ -51,7 +52,8 @@ TEST(CareTest, RandomSystemsResidualAndStability) {
     for (int i = 0; i < b.size(); ++i) b.data()[i] = nd(rng);
     for (int i = 0; i < cq.size(); ++i) cq.data()[i] = nd(rng);
     const Eigen::MatrixXd q = cq * cq.transpose();
-    const Eigen::MatrixXd r = Eigen::MatrixXd::Identity(m, m) * (0.1 + trial % 4);
+    const Eigen::MatrixXd r =
+        Eigen::MatrixXd::Identity(m, m) * (0.1 + trial % 4);
     const LqrResult l = Lqr(a, b, q, r);
     // 1e-9: one of these draws is nearly unstabilisable (||X|| ~ 1e6), where
     // the attainable relative residual is ~1e-16 ||X|| ||G|| / ||Q||
@@ -64,10 +66,12 @@ TEST(CareTest, RandomSystemsResidualAndStability) {
 TEST(CareTest, RejectsUnstabilisable) {
   // unstable mode not reached by u
   const Eigen::Matrix2d a = Eigen::Vector2d(1.0, -1.0).asDiagonal();
-  EXPECT_THROW(SolveCare(a, Eigen::Vector2d(0, 1), Eigen::Matrix2d::Identity(), M1(1)),
-               pg::Error);
-  EXPECT_THROW(SolveCare(a, Eigen::Vector2d(0, 1), Eigen::Matrix2d::Identity(), M1(-1)),
-               pg::Error);
+  EXPECT_THROW(
+      SolveCare(a, Eigen::Vector2d(0, 1), Eigen::Matrix2d::Identity(), M1(1)),
+      pg::Error);
+  EXPECT_THROW(
+      SolveCare(a, Eigen::Vector2d(0, 1), Eigen::Matrix2d::Identity(), M1(-1)),
+      pg::Error);
 }
 
 TEST(DareTest, ScalarGoldenRatio) {
@@ -86,7 +90,8 @@ TEST(DareTest, DoubleIntegratorApproachesContinuous) {
   const LqrResult lc = Lqr(a, b, q, M1(1));
   const double dt = 1e-4;
   const StateSpace sd = DiscretizeZoh(
-      StateSpace{a, b, Eigen::RowVector2d(1, 0), Eigen::MatrixXd::Zero(1, 1)}, dt);
+      StateSpace{a, b, Eigen::RowVector2d(1, 0), Eigen::MatrixXd::Zero(1, 1)},
+      dt);
   const LqrResult ld = Dlqr(sd.a, sd.b, q * dt, M1(dt));
   EXPECT_LT(DareResidual(sd.a, sd.b, q * dt, M1(dt), ld.x), 1e-12);
   EXPECT_NEAR((ld.k - lc.k).norm(), 0.0, 1e-3);
@@ -105,7 +110,8 @@ TEST(DareTest, RandomSystemsResidual) {
     const Eigen::MatrixXd r = Eigen::MatrixXd::Identity(m, m);
     const LqrResult l = Dlqr(a, b, q, r);
     EXPECT_LT(DareResidual(a, b, q, r, l.x), 1e-10) << "trial " << trial;
-    for (int i = 0; i < n; ++i) EXPECT_LT(std::abs(l.closed_loop_poles[i]), 1.0);
+    for (int i = 0; i < n; ++i)
+      EXPECT_LT(std::abs(l.closed_loop_poles[i]), 1.0);
   }
 }
 

@@ -39,18 +39,23 @@ TEST(StateSpaceTest, ControllableCanonicalMatchesTf2ss) {
 TEST(StateSpaceTest, SeriesAndFeedbackMatchTransferFunctions) {
   const TransferFunction g1(Eigen::VectorXd::Ones(1), Eigen::Vector2d(1, 1));
   const TransferFunction g2(Eigen::Vector2d(1, 2), Eigen::Vector3d(1, 1, 3));
-  const StateSpace s1 = ControllableCanonical(g1), s2 = ControllableCanonical(g2);
+  const StateSpace s1 = ControllableCanonical(g1),
+                   s2 = ControllableCanonical(g2);
   const StateSpace ser = Series(s1, s2);
   const StateSpace fb = Feedback(s1, s2, -1);
-  const StateSpace fbp = Feedback(s1, StaticGain(Eigen::MatrixXd::Constant(1, 1, 0.5)), +1);
+  const StateSpace fbp =
+      Feedback(s1, StaticGain(Eigen::MatrixXd::Constant(1, 1, 0.5)), +1);
   for (double w : {0.2, 2.0, 20.0}) {
     EXPECT_NEAR(std::abs(FreqResponse(ser, {w})[0](0, 0) -
-                         Series(g1, g2).FreqResponse(w)), 0, 1e-13);
+                         Series(g1, g2).FreqResponse(w)),
+                0, 1e-13);
     EXPECT_NEAR(std::abs(FreqResponse(fb, {w})[0](0, 0) -
-                         Feedback(g1, g2, -1).FreqResponse(w)), 0, 1e-13);
-    EXPECT_NEAR(std::abs(FreqResponse(fbp, {w})[0](0, 0) -
-                         Feedback(g1, TransferFunction::Gain(0.5), 1)
-                             .FreqResponse(w)), 0, 1e-13);
+                         Feedback(g1, g2, -1).FreqResponse(w)),
+                0, 1e-13);
+    EXPECT_NEAR(
+        std::abs(FreqResponse(fbp, {w})[0](0, 0) -
+                 Feedback(g1, TransferFunction::Gain(0.5), 1).FreqResponse(w)),
+        0, 1e-13);
   }
   // feedthrough in both paths: algebraic loop solved exactly
   const StateSpace d1 = StaticGain(Eigen::MatrixXd::Constant(1, 1, 2.0));
@@ -68,7 +73,8 @@ TEST(StateSpaceTest, SimilarityKeepsResponseAndDcGain) {
   EXPECT_NEAR((DcGain(z) - DcGain(s)).norm(), 0, 1e-14);
   EXPECT_NEAR(DcGain(s)(0, 0), 3.0 / 8.0, 1e-15);
   EXPECT_NEAR(std::abs(FreqResponse(z, {1.7})[0](0, 0) -
-                       FreqResponse(s, {1.7})[0](0, 0)), 0, 1e-14);
+                       FreqResponse(s, {1.7})[0](0, 0)),
+              0, 1e-14);
 }
 
 TEST(MatrixExpTest, RotationAndDiagonal) {
@@ -82,8 +88,10 @@ TEST(MatrixExpTest, RotationAndDiagonal) {
   EXPECT_NEAR(d(0, 0), std::exp(-1.0), 1e-15);
   EXPECT_NEAR(d(2, 2), std::exp(2.0), 1e-14);
   // nilpotent: exp([0 1; 0 0]) = [1 1; 0 1]
-  const Eigen::MatrixXd n = MatrixExp((Eigen::Matrix2d() << 0, 1, 0, 0).finished());
-  EXPECT_NEAR((n - (Eigen::Matrix2d() << 1, 1, 0, 1).finished()).norm(), 0, 1e-15);
+  const Eigen::MatrixXd n =
+      MatrixExp((Eigen::Matrix2d() << 0, 1, 0, 0).finished());
+  EXPECT_NEAR((n - (Eigen::Matrix2d() << 1, 1, 0, 1).finished()).norm(), 0,
+              1e-15);
 }
 
 TEST(DiscretizeZohTest, FirstOrderAndDoubleIntegrator) {
@@ -122,7 +130,8 @@ TEST(StateSpaceTest, ValidateNamesBadDimensions) {
   StateSpace s = FirstOrder(1, 1);
   s.c = Eigen::MatrixXd::Ones(1, 2);
   EXPECT_THROW(s.Validate(), pg::Error);
-  EXPECT_THROW(ControllableCanonical(TransferFunction::Pid(1, 1, 1)), pg::Error);
+  EXPECT_THROW(ControllableCanonical(TransferFunction::Pid(1, 1, 1)),
+               pg::Error);
 }
 
 }  // namespace

@@ -11,17 +11,18 @@ namespace pg::linsys {
 namespace {
 
 StateSpace SecondOrder(double wn, double zeta) {
-  return StateSpace{(Eigen::Matrix2d() << 0, 1, -wn * wn, -2 * zeta * wn).finished(),
-                    Eigen::Vector2d(0, wn * wn), Eigen::RowVector2d(1, 0),
-                    Eigen::MatrixXd::Zero(1, 1)};
+  return StateSpace{
+      (Eigen::Matrix2d() << 0, 1, -wn * wn, -2 * zeta * wn).finished(),
+      Eigen::Vector2d(0, wn * wn), Eigen::RowVector2d(1, 0),
+      Eigen::MatrixXd::Zero(1, 1)};
 }
 
 TEST(StepInfoTest, FirstOrderClosedForm) {
   // a/(s + a): rise ln(9)/a, 2% settling ln(50)/a, no overshoot
   const double a = 5.5759;
   const StateSpace s{Eigen::MatrixXd::Constant(1, 1, -a),
-                     Eigen::MatrixXd::Constant(1, 1, a), Eigen::MatrixXd::Ones(1, 1),
-                     Eigen::MatrixXd::Zero(1, 1)};
+                     Eigen::MatrixXd::Constant(1, 1, a),
+                     Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 1)};
   const StepMetrics m = StepInfo(s);
   EXPECT_NEAR(m.rise_time, std::log(9.0) / a, 1e-9);
   EXPECT_NEAR(m.settling_time, std::log(50.0) / a, 1e-9);
@@ -35,7 +36,8 @@ TEST(StepInfoTest, SecondOrderOvershootAndPeakTime) {
     const double wn = 6.1058;
     const StepMetrics m = StepInfo(SecondOrder(wn, zeta));
     const double beta = std::sqrt(1 - zeta * zeta);
-    EXPECT_NEAR(m.overshoot_pct, 100 * std::exp(-zeta * std::numbers::pi / beta), 1e-8);
+    EXPECT_NEAR(m.overshoot_pct,
+                100 * std::exp(-zeta * std::numbers::pi / beta), 1e-8);
     EXPECT_NEAR(m.peak_time, std::numbers::pi / (wn * beta), 1e-6);
     EXPECT_NEAR(m.peak, 1 + std::exp(-zeta * std::numbers::pi / beta), 1e-10);
   }
@@ -46,11 +48,13 @@ TEST(StepInfoTest, SecondOrderRiseTimeAgainstBisectionOfFormula) {
   // bisection on the closed form
   const double wn = 2.0, zeta = 0.5, beta = std::sqrt(1 - zeta * zeta);
   auto y = [&](double t) {
-    return 1 - std::exp(-zeta * wn * t) *
-                   (std::cos(wn * beta * t) + zeta / beta * std::sin(wn * beta * t));
+    return 1 -
+           std::exp(-zeta * wn * t) * (std::cos(wn * beta * t) +
+                                       zeta / beta * std::sin(wn * beta * t));
   };
   auto cross = [&](double level) {
-    double lo = 0, hi = 1.5;  // y rises monotonically to the first peak at 1.81 s
+    double lo = 0,
+           hi = 1.5;  // y rises monotonically to the first peak at 1.81 s
     for (int i = 0; i < 200; ++i) {
       const double mid = 0.5 * (lo + hi);
       (y(mid) < level ? lo : hi) = mid;
@@ -72,8 +76,9 @@ TEST(StepMetricsFromSamplesTest, InterpolatesCrossings) {
   EXPECT_NEAR(m.rise_time, 0.8, 1e-12);
   EXPECT_NEAR(m.settling_time, 0.98, 1e-12);
   EXPECT_DOUBLE_EQ(m.overshoot_pct, 0.0);
-  EXPECT_THROW(StepMetricsFromSamples(t, std::vector<double>(t.size(), 0.0), 1.0),
-               pg::Error);
+  EXPECT_THROW(
+      StepMetricsFromSamples(t, std::vector<double>(t.size(), 0.0), 1.0),
+      pg::Error);
 }
 
 }  // namespace

@@ -16,7 +16,8 @@ using Complex = std::complex<double>;
 
 TEST(PolynomialTest, MulAddEvalRoots) {
   // (s + 1)(s + 2) = s^2 + 3 s + 2
-  const Eigen::VectorXd p = PolyMul(Eigen::Vector2d(1, 1), Eigen::Vector2d(1, 2));
+  const Eigen::VectorXd p =
+      PolyMul(Eigen::Vector2d(1, 1), Eigen::Vector2d(1, 2));
   EXPECT_EQ(p, Eigen::Vector3d(1, 3, 2));
   EXPECT_EQ(PolyAdd(p, Eigen::Vector2d(1, 1)), Eigen::Vector3d(1, 4, 3));
   EXPECT_NEAR(std::abs(PolyEval(p, Complex(0, 1)) - Complex(1, 3)), 0.0, 1e-15);
@@ -34,7 +35,8 @@ TEST(PolynomialTest, MulAddEvalRoots) {
 TEST(TransferFunctionTest, FirstOrderFrequencyResponse) {
   // G = a/(s + a): |G(ja)| = 1/sqrt(2), phase -45 deg
   const double a = 3.0;
-  const TransferFunction g(Eigen::VectorXd::Constant(1, a), Eigen::Vector2d(1, a));
+  const TransferFunction g(Eigen::VectorXd::Constant(1, a),
+                           Eigen::Vector2d(1, a));
   EXPECT_NEAR(std::abs(g.FreqResponse(a)), 1.0 / std::sqrt(2.0), 1e-15);
   EXPECT_NEAR(std::arg(g.FreqResponse(a)), -std::numbers::pi / 4, 1e-15);
   EXPECT_DOUBLE_EQ(g.DcGain(), 1.0);
@@ -45,10 +47,13 @@ TEST(TransferFunctionTest, FirstOrderFrequencyResponse) {
 
 TEST(TransferFunctionTest, SeriesParallelFeedback) {
   const TransferFunction g1(Eigen::VectorXd::Ones(1), Eigen::Vector2d(1, 1));
-  const TransferFunction g2(Eigen::VectorXd::Constant(1, 2), Eigen::Vector2d(1, 3));
+  const TransferFunction g2(Eigen::VectorXd::Constant(1, 2),
+                            Eigen::Vector2d(1, 3));
   const Complex s(0.3, 0.7);
-  EXPECT_NEAR(std::abs(Series(g1, g2).Eval(s) - g1.Eval(s) * g2.Eval(s)), 0, 1e-14);
-  EXPECT_NEAR(std::abs(Parallel(g1, g2).Eval(s) - g1.Eval(s) - g2.Eval(s)), 0, 1e-14);
+  EXPECT_NEAR(std::abs(Series(g1, g2).Eval(s) - g1.Eval(s) * g2.Eval(s)), 0,
+              1e-14);
+  EXPECT_NEAR(std::abs(Parallel(g1, g2).Eval(s) - g1.Eval(s) - g2.Eval(s)), 0,
+              1e-14);
   const Complex neg = g1.Eval(s) / (1.0 + g1.Eval(s) * g2.Eval(s));
   const Complex pos = g1.Eval(s) / (1.0 - g1.Eval(s) * g2.Eval(s));
   EXPECT_NEAR(std::abs(Feedback(g1, g2, -1).Eval(s) - neg), 0, 1e-14);
@@ -77,12 +82,14 @@ TEST(TransferFunctionTest, PolesZerosProperness) {
   }
   EXPECT_FALSE(TransferFunction::Pid(1, 1, 1).IsProper());
   EXPECT_THROW(TransferFunction::Integrator().DcGain(), pg::Error);
-  EXPECT_THROW(TransferFunction(Eigen::VectorXd::Ones(1), Eigen::Vector2d(0, 0)),
-               pg::Error);
+  EXPECT_THROW(
+      TransferFunction(Eigen::VectorXd::Ones(1), Eigen::Vector2d(0, 0)),
+      pg::Error);
 }
 
 TEST(TransferFunctionTest, DifferentiateAndNormalize) {
-  const TransferFunction g(Eigen::VectorXd::Constant(1, 4), Eigen::Vector2d(2, 4));
+  const TransferFunction g(Eigen::VectorXd::Constant(1, 4),
+                           Eigen::Vector2d(2, 4));
   const TransferFunction n = g.Normalized();
   EXPECT_EQ(n.den(), Eigen::Vector2d(1, 2));
   EXPECT_EQ(n.num(), Eigen::VectorXd::Constant(1, 2));
@@ -95,10 +102,10 @@ TEST(TransferFunctionTest, LogSpaceEndsAndPhaseUnwrap) {
   EXPECT_NEAR(w.front(), 0.1, 1e-15);
   EXPECT_NEAR(w.back(), 100.0, 1e-12);
   // triple pole: phase goes to -270 deg without wrapping to +90
-  const TransferFunction g(Eigen::VectorXd::Ones(1),
-                           PolyMul(PolyMul(Eigen::Vector2d(1, 1),
-                                           Eigen::Vector2d(1, 1)),
-                                   Eigen::Vector2d(1, 1)));
+  const TransferFunction g(
+      Eigen::VectorXd::Ones(1),
+      PolyMul(PolyMul(Eigen::Vector2d(1, 1), Eigen::Vector2d(1, 1)),
+              Eigen::Vector2d(1, 1)));
   const BodeData b = Bode(g, LogSpace(0.01, 1000, 200));
   EXPECT_NEAR(b.phase_deg.back(), -270.0, 0.5);
 }

@@ -38,10 +38,11 @@ TEST(FreeFallTest, SemiImplicitEulerMatchesItsDiscreteClosedForm) {
   const int n = 500;
   for (int i = 0; i < n; ++i) sim.Step();
   // v_k = v0 - g k dt, z_k = z0 + v0 k dt - g dt^2 k (k + 1) / 2
-  EXPECT_NEAR(sim.data()->qpos[2], 10 + 3.0 * n * dt - kG * dt * dt * n * (n + 1) / 2,
-              1e-11);
+  EXPECT_NEAR(sim.data()->qpos[2],
+              10 + 3.0 * n * dt - kG * dt * dt * n * (n + 1) / 2, 1e-11);
   // and differs from the continuous answer by g dt t / 2 = 9.81 mm
-  EXPECT_NEAR(10 + 3.0 - 0.5 * kG - sim.data()->qpos[2], 0.5 * kG * dt * 1.0, 1e-9);
+  EXPECT_NEAR(10 + 3.0 - 0.5 * kG - sim.data()->qpos[2], 0.5 * kG * dt * 1.0,
+              1e-9);
 }
 
 ThrowSetup SpinFree(double cd) {
@@ -61,8 +62,8 @@ TEST(DragFlightTest, MujocoRunMatchesIndependentOdeIntegration) {
   ThrowSim sim(setup, true);
   sim.StepUntil(0.6);  // in the air all the time (no contact before 0.6 s)
   ASSERT_TRUE(std::isnan(sim.events().first_contact_time));
-  const auto ode = IntegrateBallFlight(setup.FlightModel(), setup.StartState(),
-                                       0.6, 1e-5);
+  const auto ode =
+      IntegrateBallFlight(setup.FlightModel(), setup.StartState(), 0.6, 1e-5);
   // both are 4th order: the difference is the rk4 error at 1 ms, ~1e-10 m
   EXPECT_LT(sim.MaxDeviationFrom(ode), 1e-8);
   // drag matters: the vacuum throw is far off
@@ -195,7 +196,8 @@ TEST(FluidModelMappingTest, BluntCoefficientHalfCdGivesTheSeedDrag) {
       <freejoint name="ball"/>
       <inertial pos="0 0 0" mass="0.0027" diaginertia="7.2e-7 7.2e-7 7.2e-7"/>
       <geom type="sphere" size="0.02" contype="0" conaffinity="0"
-            fluidshape="ellipsoid" fluidcoef=")" + std::to_string(cd / 2) +
+            fluidshape="ellipsoid" fluidcoef=")" +
+                          std::to_string(cd / 2) +
                           R"( 0 0 0 0"/>
     </body>
   </worldbody>

@@ -16,7 +16,8 @@ TEST(EglTest, RendersTheSameProjectionAsOsmesa) {
   Renderer r(m.get(), o, GlBackend::kEgl);
   EXPECT_EQ(r.gl().backend(), GlBackend::kEgl);
   DataPtr d(mj_makeData(m.get()));
-  const auto res = test::RenderBallAt(r, m.get(), d.get(), 0.3, 0.1, 1.1, 640, 480);
+  const auto res =
+      test::RenderBallAt(r, m.get(), d.get(), 0.3, 0.1, 1.1, 640, 480);
   EXPECT_LT(res.error_px, 0.5);
 }
 

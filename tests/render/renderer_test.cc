@@ -1,9 +1,10 @@
+#include "src/render/renderer.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <numbers>
 
-#include "src/render/renderer.h"
 #include "src/sim/error.h"
 #include "tests/render/render_checks.h"
 
@@ -70,7 +71,8 @@ TEST_F(RendererTest, RequestBeyondTheBufferIsAnError) {
   DataPtr d(mj_makeData(model_.get()));
   mj_forward(model_.get(), d.get());
   try {
-    renderer_->Render(model_.get(), d.get(), CameraView::Fixed("side"), 1920, 1080);
+    renderer_->Render(model_.get(), d.get(), CameraView::Fixed("side"), 1920,
+                      1080);
     FAIL();
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("1920x1080"));

@@ -1,11 +1,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
-
 #include <cstdio>
 #include <filesystem>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "src/render/frames.h"
 #include "src/render/video_encoder.h"
@@ -44,10 +43,10 @@ TEST(VideoEncoderTest, WritesBrowserPlayableH264) {
     EXPECT_EQ(enc.frames_written(), 45);
   }
   ASSERT_TRUE(fs::exists(path));
-  const std::string probe =
-      RunCommand("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-          "stream=codec_name,pix_fmt,nb_read_frames -of csv=p=0 '" +
-          path + "'");
+  const std::string probe = RunCommand(
+      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+      "stream=codec_name,pix_fmt,nb_read_frames -of csv=p=0 '" +
+      path + "'");
   EXPECT_THAT(probe, ::testing::HasSubstr("h264"));
   EXPECT_THAT(probe, ::testing::HasSubstr("yuv420p"));
   EXPECT_THAT(probe, ::testing::HasSubstr("45"));

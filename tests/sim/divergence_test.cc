@@ -56,9 +56,9 @@ TEST(DivergenceTest, UnstableSpringGivesBadQacc) {
     for (int i = 0; i < 1000; ++i) sim.Step();
     FAIL() << "expected divergence";
   } catch (const DivergenceError& e) {
-    EXPECT_THAT(e.what(), ::testing::AnyOf(HasSubstr("BADQACC"),
-                                           HasSubstr("BADQVEL"),
-                                           HasSubstr("BADQPOS")));
+    EXPECT_THAT(e.what(),
+                ::testing::AnyOf(HasSubstr("BADQACC"), HasSubstr("BADQVEL"),
+                                 HasSubstr("BADQPOS")));
     EXPECT_GT(e.time(), 0.0);
     EXPECT_LT(e.time(), 0.05);
   }
@@ -76,9 +76,10 @@ TEST(MujocoErrorTest, MujocoErrorsBecomeExceptionsNotExits) {
   }
   // and a model the compiler rejects is a load error naming the model
   try {
-    LoadModelString("<mujoco><size nstack='50'/><worldbody><body><freejoint/>"
-                    "<geom size='.1'/></body></worldbody></mujoco>",
-                    "tiny_stack");
+    LoadModelString(
+        "<mujoco><size nstack='50'/><worldbody><body><freejoint/>"
+        "<geom size='.1'/></body></worldbody></mujoco>",
+        "tiny_stack");
     FAIL() << "expected an error";
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("tiny_stack"));

@@ -10,8 +10,9 @@ namespace pg::test {
 inline std::string SliderXml(const std::string& integrator = "Euler",
                              double timestep = 0.001) {
   return R"(<mujoco model="slider">
-  <option timestep=")" + std::to_string(timestep) + R"(" integrator=")" +
-         integrator + R"(" gravity="0 0 -9.81"/>
+  <option timestep=")" +
+         std::to_string(timestep) + R"(" integrator=")" + integrator +
+         R"(" gravity="0 0 -9.81"/>
   <worldbody>
     <body name="cart">
       <joint name="x" type="slide" axis="1 0 0"/>
@@ -27,8 +28,9 @@ inline std::string SliderXml(const std::string& integrator = "Euler",
 inline std::string FallingBallXml(const std::string& integrator,
                                   double timestep) {
   return R"(<mujoco model="fall">
-  <option timestep=")" + std::to_string(timestep) + R"(" integrator=")" +
-         integrator + R"(" gravity="0 0 -9.81"/>
+  <option timestep=")" +
+         std::to_string(timestep) + R"(" integrator=")" + integrator +
+         R"(" gravity="0 0 -9.81"/>
   <worldbody>
     <body name="ball" pos="0 0 10">
       <freejoint name="ball"/>

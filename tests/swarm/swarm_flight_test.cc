@@ -40,7 +40,8 @@ TEST(SwarmFlightTest, RingIsTrackedWithThePositionLoopLag) {
     sim.Step();
     contacts += flight.DroneContacts();
     const double t = sim.time();
-    if (t > t_steady && t < flight.setup().land_start() && sim.tick() % 10 == 0) {
+    if (t > t_steady && t < flight.setup().land_start() &&
+        sim.tick() % 10 == 0) {
       for (int i = 0; i < 4; ++i) {
         const Vec3 ref = script.Reference(i, t);
         if (std::isnan(ref[0])) continue;
@@ -60,7 +61,8 @@ TEST(SwarmFlightTest, RingIsTrackedWithThePositionLoopLag) {
   // size (e / R)^2 / 2 ~ 2 %; 5 % allows it and the 500 Hz/100 Hz sampling
   EXPECT_NEAR(err_sum / err_n, expected, 0.05 * expected);
   EXPECT_EQ(contacts, 0);
-  for (int i = 0; i < 4; ++i) EXPECT_LT(flight.Position(i)[2], 0.05) << "cf" << i;
+  for (int i = 0; i < 4; ++i)
+    EXPECT_LT(flight.Position(i)[2], 0.05) << "cf" << i;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
+#include "cameras/calibration.h"
+
 #include <gtest/gtest.h>
 
-#include "cameras/calibration.h"
 #include "cameras/flight_scene.h"
 #include "src/sim/model.h"
 
@@ -67,13 +68,15 @@ TEST(CalibrationTest, CornerOrderFollowsTheBoardFrame) {
         renderer.Render(m.get(), d.get(), CameraView::Fixed("cam"), 640, 400);
     const auto corners = FindChessboard(img, board);
     ASSERT_TRUE(corners.has_value());
-    const PinholeCamera truth = PinholeFromMujoco(m.get(), d.get(), "cam", 640, 400);
+    const PinholeCamera truth =
+        PinholeFromMujoco(m.get(), d.get(), "cam", 640, 400);
     const auto obj = board.ObjectPoints();
     double worst = 0;
     for (size_t i = 0; i < obj.size(); ++i) {
       const cv::Vec3d w = p.R * cv::Vec3d(obj[i].x, obj[i].y, obj[i].z) + p.t;
       const cv::Point2d q = truth.Project(w);
-      worst = std::max(worst, std::hypot(q.x - (*corners)[i].x, q.y - (*corners)[i].y));
+      worst = std::max(
+          worst, std::hypot(q.x - (*corners)[i].x, q.y - (*corners)[i].y));
     }
     EXPECT_LT(worst, 0.5);
   }

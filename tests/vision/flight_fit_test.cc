@@ -1,9 +1,10 @@
+#include "controllers/ball/flight_fit.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
-#include "controllers/ball/flight_fit.h"
 #include "controllers/ball/seed_estimator.h"
 #include "tests/vision/flight_truth.h"
 
@@ -26,7 +27,8 @@ BallState Launch() {
   return s;
 }
 
-double Distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+double Distance(const std::array<double, 3>& a,
+                const std::array<double, 3>& b) {
   return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 }
 
@@ -46,8 +48,8 @@ TEST(FlightFitTest, NoiseFreeFitRecoversDragAndLandingPoint) {
     EXPECT_NEAR(fit.drag_coefficient, 0.5, 2e-4) << t_obs;
     EXPECT_NEAR(fit.spin[1], -100.0, 0.5) << t_obs;
     EXPECT_EQ(fit.spin[0], 0.0);  // held: not observable in the plane
-    const BallPrediction p =
-        PredictFlight(fit, StartFromNominal(), PredictionTarget::AtPlane(0, kPlaneX));
+    const BallPrediction p = PredictFlight(
+        fit, StartFromNominal(), PredictionTarget::AtPlane(0, kPlaneX));
     ASSERT_TRUE(p.ok);
     EXPECT_LT(Distance(p.pos, truth.pos), 1e-4) << t_obs;  // sub-millimetre
     EXPECT_NEAR(p.t, truth.t, 1e-5);
@@ -77,11 +79,13 @@ TEST(FlightFitTest, SeedEstimatorIsWorseThanTheFit) {
     FlightFitOptions known = StartFromNominal();
     known.model.aero.drag_coefficient = 0.5;
     known.drag_prior_sigma = 0.005;
-    const BallPrediction k = PredictFlight(FitFlight(obs, known), known, target);
+    const BallPrediction k =
+        PredictFlight(FitFlight(obs, known), known, target);
     EXPECT_LT(Distance(k.pos, truth.pos), e_ours + 1e-4) << t_obs;
     EXPECT_LT(Distance(k.pos, truth.pos), 0.02) << t_obs;
     std::printf("t %.1f  seed %.1f mm  ours %.1f mm  ours(C_D known) %.1f mm\n",
-                t_obs, 1e3 * e_seed, 1e3 * e_ours, 1e3 * Distance(k.pos, truth.pos));
+                t_obs, 1e3 * e_seed, 1e3 * e_ours,
+                1e3 * Distance(k.pos, truth.pos));
     // the propagated covariance covers the error
     const double sigma = std::sqrt(ours.cov[0] + ours.cov[4] + ours.cov[8]);
     EXPECT_LT(e_ours, 4 * sigma + 1e-4) << t_obs;
@@ -99,10 +103,10 @@ TEST(FlightFitTest, HuberLossRejectsOutliers) {
   FlightFitOptions plain = robust;
   plain.huber_sigmas = 0;
   const auto target = PredictionTarget::AtPlane(0, kPlaneX);
-  const double e_robust =
-      Distance(PredictFlight(FitFlight(obs, robust), robust, target).pos, truth.pos);
-  const double e_plain =
-      Distance(PredictFlight(FitFlight(obs, plain), plain, target).pos, truth.pos);
+  const double e_robust = Distance(
+      PredictFlight(FitFlight(obs, robust), robust, target).pos, truth.pos);
+  const double e_plain = Distance(
+      PredictFlight(FitFlight(obs, plain), plain, target).pos, truth.pos);
   EXPECT_LT(e_robust, 0.01);
   EXPECT_LT(e_robust, e_plain);
 }

@@ -32,8 +32,8 @@ inline std::vector<BallState> SampleFlight(const BallFlightModel& model,
 }
 
 // The first crossing of x = plane by a flight (bisection on the step).
-inline BallState CrossingOfX(const BallFlightModel& model, const BallState& start,
-                             double plane) {
+inline BallState CrossingOfX(const BallFlightModel& model,
+                             const BallState& start, double plane) {
   BallState s = start;
   while (true) {
     const BallState n = BallFlightStep(model, s, 0.001);
@@ -50,10 +50,9 @@ inline BallState CrossingOfX(const BallFlightModel& model, const BallState& star
 }
 
 // Observations of the samples up to t_max, with Gaussian noise per axis.
-inline std::vector<BallObservation> Observe(const std::vector<BallState>& flight,
-                                            double t_max,
-                                            std::array<double, 3> sigma,
-                                            Rng* rng) {
+inline std::vector<BallObservation> Observe(
+    const std::vector<BallState>& flight, double t_max,
+    std::array<double, 3> sigma, Rng* rng) {
   std::vector<BallObservation> obs;
   for (const BallState& s : flight) {
     if (s.t > t_max + 1e-9) break;

@@ -21,7 +21,8 @@ class PipelineTest : public ::testing::Test {
     co.views = 8;
     for (const char* name : {"side", "end"}) {
       const auto r = CalibrateCamera(
-          PlacementFromModel(scene_->model(), scene_->data(), name), Chessboard(), co);
+          PlacementFromModel(scene_->model(), scene_->data(), name),
+          Chessboard(), co);
       calibrated_.push_back(r.camera);
     }
   }

@@ -1,8 +1,7 @@
 #include <gtest/gtest.h>
 
-#include <opencv2/imgproc.hpp>
-
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "cameras/ball_tracker.h"
 #include "cameras/flight_scene.h"
@@ -89,7 +88,8 @@ TEST_F(TrackerTest, WholeFrameSearchPrefersTheBallToTheDistractor) {
   BallTracker tracker;
   const TrackResult r = tracker.Track(img, 0.5);
   ASSERT_TRUE(r.found);
-  EXPECT_LT(cv::norm(r.blob.centroid - cam.Project(scene_->BallPosition())), 0.5);
+  EXPECT_LT(cv::norm(r.blob.centroid - cam.Project(scene_->BallPosition())),
+            0.5);
 }
 
 TEST_F(TrackerTest, PlaneMappingAndTriangulationGiveTheBallPosition) {
@@ -106,7 +106,8 @@ TEST_F(TrackerTest, PlaneMappingAndTriangulationGiveTheBallPosition) {
     const auto re = te.Track(scene_->Render("end", kW, kH), scene_->time());
     ASSERT_TRUE(rs.found && re.found);
     const cv::Vec3d truth = scene_->BallPosition();
-    worst_plane = std::max(worst_plane, cv::norm(plane.ToWorld(rs.blob.centroid) - truth));
+    worst_plane = std::max(worst_plane,
+                           cv::norm(plane.ToWorld(rs.blob.centroid) - truth));
     const Triangulated tr =
         Triangulate(side, rs.blob.centroid, end, re.blob.centroid);
     worst_stereo = std::max(worst_stereo, cv::norm(tr.world - truth));
@@ -118,10 +119,13 @@ TEST_F(TrackerTest, PlaneMappingAndTriangulationGiveTheBallPosition) {
   // exact on projected points
   const cv::Vec3d p(0.3, 0.0, 1.4);
   EXPECT_LT(cv::norm(plane.ToWorld(side.Project(p)) - p), 1e-9);
-  const Triangulated tp = Triangulate(side, side.Project(p), end, end.Project(p));
+  const Triangulated tp =
+      Triangulate(side, side.Project(p), end, end.Project(p));
   EXPECT_LT(cv::norm(tp.world - p), 1e-9);
-  EXPECT_LT(cv::norm(BackProjectToPlane(side, side.Project(p), {0, 0, 0}, {0, 1, 0}) - p),
-            1e-9);
+  EXPECT_LT(
+      cv::norm(BackProjectToPlane(side, side.Project(p), {0, 0, 0}, {0, 1, 0}) -
+               p),
+      1e-9);
 }
 
 }  // namespace
