@@ -43,54 +43,58 @@ void SetState(const mjModel* m, mjData* d) {
   (void)m;
 }
 
-TEST(Rotors, ForcesEqualTheMotorActuators) {
-  SwarmConfig sc;
-  sc.floor = false;
-  ModelPtr full = LoadModelString(CrazyflieMjcf(sc), "full");
-  ModelPtr lean = LoadModelString(CrazyflieMjcf(Lean(sc)), "lean");
-  DataPtr df(mj_makeData(full.get())), dl(mj_makeData(lean.get()));
-  SetState(full.get(), df.get());
-  SetState(lean.get(), dl.get());
-  const double f[4] = {0.05, 0.062, 0.071, 0.083};  // [N], unequal: all torques
-  Rotors rotors(1);
-  rotors.Bind(lean.get());
-  for (int k = 0; k < 4; ++k) {
-    df->act[k] = f[k];
-    rotors.SetThrust(0, k, f[k]);
+// one drone without a floor on both plants, and the lean plant's rotors
+struct TwoPlants {
+  TwoPlants() {
+    SwarmConfig sc;
+    sc.floor = false;
+    full = LoadModelString(CrazyflieMjcf(sc), "full");
+    lean = LoadModelString(CrazyflieMjcf(Lean(sc)), "lean");
+    df.reset(mj_makeData(full.get()));
+    dl.reset(mj_makeData(lean.get()));
+    rotors.Bind(lean.get());
+    rotors.Reset(lean.get(), dl.get());
   }
-  mj_forward(full.get(), df.get());
-  mj_forward(lean.get(), dl.get());
-  std::vector<mjtNum> q(lean->nv, 0.0);
-  rotors.Apply(lean.get(), dl.get(), q.data());
+  ModelPtr full, lean;
+  DataPtr df, dl;
+  Rotors rotors{1};
+};
+
+TEST(Rotors, ForcesEqualTheMotorActuators) {
+  TwoPlants p;
+  SetState(p.full.get(), p.df.get());
+  SetState(p.lean.get(), p.dl.get());
+  const double f[4] = {0.05, 0.062, 0.071, 0.083};  // [N], unequal: all torques
+  for (int k = 0; k < 4; ++k) {
+    p.df->act[k] = f[k];
+    p.rotors.SetThrust(0, k, f[k]);
+  }
+  mj_forward(p.full.get(), p.df.get());
+  mj_forward(p.lean.get(), p.dl.get());
+  std::vector<mjtNum> q(p.lean->nv, 0.0);
+  p.rotors.Apply(p.lean.get(), p.dl.get(), q.data());
   // forces ~0.3 N and torques ~1e-3 N m from two orders of the same sums:
   // rounding only (1e-16 relative)
   for (int k = 0; k < 6; ++k)
-    EXPECT_NEAR(q[k], df->qfrc_actuator[k], 1e-15) << "dof " << k;
+    EXPECT_NEAR(q[k], p.df->qfrc_actuator[k], 1e-15) << "dof " << k;
   EXPECT_GT(std::abs(q[3]), 1e-4);  // the roll torque is not trivially zero
 }
 
 TEST(Rotors, LagIsTheFilterActuatorsBitForBit) {
-  SwarmConfig sc;
-  sc.floor = false;
-  ModelPtr full = LoadModelString(CrazyflieMjcf(sc), "full");
-  ModelPtr lean = LoadModelString(CrazyflieMjcf(Lean(sc)), "lean");
-  DataPtr df(mj_makeData(full.get())), dl(mj_makeData(lean.get()));
-  Rotors rotors(1);
-  rotors.Bind(lean.get());
-  rotors.Reset(lean.get(), dl.get());
+  TwoPlants p;
   // a command above the ctrlrange is clamped the same way
   const double cmd[4] = {0.1, 0.02, 0.3, 0.0};
   for (int step = 0; step < 150; ++step) {
     for (int k = 0; k < 4; ++k) {
-      df->ctrl[k] = cmd[k];
-      rotors.SetCommand(0, k, cmd[k]);
+      p.df->ctrl[k] = cmd[k];
+      p.rotors.SetCommand(0, k, cmd[k]);
     }
-    mj_step(full.get(), df.get());
-    rotors.Advance(lean.get(), dl.get());
+    mj_step(p.full.get(), p.df.get());
+    p.rotors.Advance(p.lean.get(), p.dl.get());
   }
   for (int k = 0; k < 4; ++k)
-    EXPECT_EQ(rotors.Thrust(0, k), df->act[k]) << "motor " << k;
-  EXPECT_GT(rotors.Thrust(0, 0), 0.08);  // well into the lag
+    EXPECT_EQ(p.rotors.Thrust(0, k), p.df->act[k]) << "motor " << k;
+  EXPECT_GT(p.rotors.Thrust(0, 0), 0.08);  // well into the lag
 }
 
 TEST(Rotors, RejectsActuatorModelsAndZeroLag) {

@@ -11,6 +11,7 @@
 #include "src/io/plot.h"
 #include "src/io/run_folder.h"
 #include "src/sim/error.h"
+#include "tests/io/temp_dir.h"
 
 namespace pg {
 namespace {
@@ -18,11 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-fs::path TempDir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / name;
-  fs::remove_all(p);
-  return p;
-}
+using test::TempDir;
 
 TEST(CsvLogTest, RoundTripsExactlyWithDecimation) {
   const fs::path dir = TempDir("pg_csv_test");

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "src/sim/error.h"
+#include "tests/io/temp_dir.h"
 
 namespace pg {
 namespace {
@@ -16,11 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-fs::path TempDir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / name;
-  fs::remove_all(p);
-  return p;
-}
+using test::TempDir;
 
 // a helix, a dashed line with a NaN gap and a few points
 PlotFigure3 Helix() {
