@@ -3,6 +3,7 @@ add_library(pg_hunt STATIC
   ${CMAKE_CURRENT_LIST_DIR}/hunt_planner.cc
   ${CMAKE_CURRENT_LIST_DIR}/hunt_report.cc
   ${CMAKE_CURRENT_LIST_DIR}/hunt_setup.cc
+  ${CMAKE_CURRENT_LIST_DIR}/hunt_sweeps.cc
   ${CMAKE_CURRENT_LIST_DIR}/hunt_video.cc
   ${CMAKE_CURRENT_LIST_DIR}/hunt_world.cc)
 target_compile_options(pg_hunt PRIVATE ${PG_WARNINGS})

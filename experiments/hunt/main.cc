@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "experiments/hunt/hunt_report.h"
+#include "experiments/hunt/hunt_sweeps.h"
 #include "experiments/hunt/hunt_video.h"
 #include "src/io/experiment.h"
 #include "src/io/plot.h"
@@ -29,44 +30,12 @@ void Declare(ParamSet& p) {
       "video) and write comparison.md");
   p.AddBool("sweep.alphas", false,
             "also fly design 2 with small, default and large alphas (no "
-            "video) and plot their vertex errors");
+            "video) and plot their vertex errors and paths");
+  p.AddBool("sweep.design1", false,
+            "also fly design 1 with 10/20/50 waypoints (seed figure 16) and "
+            "look-ahead 5/15/30 cm (figure 19), no video");
   p.SetDefault("video.width", "1280");
   p.SetDefault("video.height", "480");
-}
-
-// design 2 with alpha1 = alpha2 = a for a in {0.03, default, 0.3}: the
-// mean vertex error over time and the encirclement time of each
-void SweepAlphas(RunContext& ctx, const HuntSetup& base) {
-  PlotFigure fig{"Design 2: effect of the look-ahead gains",
-                 "t [s]",
-                 "mean vertex error [m]",
-                 {}};
-  nlohmann::json out = nlohmann::json::array();
-  for (const double a : {0.03, base.alphas.alpha1, 0.3}) {
-    HuntSetup s = base;
-    s.visuals = false;
-    s.design = 2;
-    s.alphas.alpha1 = a;
-    s.alphas.alpha2 = a;
-    HuntRun run(s);
-    PlotSeries series{"alpha1 = alpha2 = " + FormatDouble(a), {}, {}};
-    while (!run.Done()) {
-      if (!run.Step()) continue;
-      const auto& e = run.metrics().errors();
-      double mean = 0;
-      for (double x : e) mean += x / static_cast<double>(e.size());
-      series.x.push_back(run.world().sim().time());
-      series.y.push_back(mean);
-    }
-    const HuntSummary sum = run.Summary();
-    out.push_back({{"alpha", a},
-                   {"encircle_time_s", sum.encircle_time_s},
-                   {"final_vertex_error_mean_m", sum.final_error_mean_m}});
-    fig.series.push_back(std::move(series));
-  }
-  fig.logy = true;
-  SavePlot(fig, ctx.folder.Path("plots/alpha_sweep.png"));
-  ctx.metrics["alpha_sweep"] = out;
 }
 
 void Run(RunContext& ctx) {
@@ -110,7 +79,20 @@ void Run(RunContext& ctx) {
     ctx.folder.WriteText("comparison.md", ComparisonMarkdown(rows));
     ctx.metrics["comparison_runs"] = rows.size();
   }
-  if (ctx.params.GetBool("sweep.alphas")) SweepAlphas(ctx, setup);
+  const auto path_of = [&](const std::string& f) { return ctx.folder.Path(f); };
+  if (ctx.params.GetBool("sweep.alphas")) {
+    ctx.metrics["alpha_sweep"] =
+        RunSweep("alpha_sweep", "Design 2: effect of the look-ahead gains",
+                 AlphaVariants(setup), path_of);
+  }
+  if (ctx.params.GetBool("sweep.design1")) {
+    ctx.metrics["waypoint_sweep"] =
+        RunSweep("waypoint_sweep", "Design 1: 10, 20 and 50 waypoints",
+                 WaypointVariants(setup), path_of);
+    ctx.metrics["lookahead_sweep"] =
+        RunSweep("lookahead_sweep", "Design 1: pure-pursuit look-ahead",
+                 LookaheadVariants(setup), path_of);
+  }
 }
 
 }  // namespace

@@ -4,11 +4,13 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <set>
 
 #include "controllers/hunting/platonic.h"
 #include "experiments/hunt/hunt_metrics.h"
 #include "experiments/hunt/hunt_report.h"
+#include "experiments/hunt/hunt_sweeps.h"
 #include "experiments/hunt/hunt_video.h"
 
 namespace pg::hunt_exp {
@@ -160,6 +162,42 @@ TEST(HuntReportTest, ComparisonTableHasOneLinePerRow) {
   EXPECT_EQ(lines, 4 + 2 + 3);
   EXPECT_NE(md.find("| simultaneous |"), std::string::npos);
   EXPECT_NE(md.find("| 7.50 |"), std::string::npos);
+}
+
+// Seed figure 19 on the plant: a longer pure-pursuit look-ahead cuts the
+// arcs' corners, so the hunters fly shorter paths; every variant still
+// encircles. The sweep writes its two plots.
+TEST(HuntSweepTest, LongerLookAheadCutsCorners) {
+  HuntSetup base;
+  base.duration = 12.0;  // design 1 encircles within 6 s of hunting
+  const std::vector<SweepVariant> variants = LookaheadVariants(base);
+  ASSERT_EQ(variants.size(), 3u);
+  EXPECT_EQ(variants[0].setup.lookahead_m, 0.05);
+  EXPECT_EQ(variants[2].setup.lookahead_m, 0.30);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "pg_hunt_sweep_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "plots");
+  const nlohmann::json out =
+      RunSweep("lookahead", "look-ahead", variants,
+               [&](const std::string& f) { return (dir / f).string(); });
+  ASSERT_EQ(out.size(), 3u);
+  for (const auto& r : out) {
+    EXPECT_TRUE(r["encircle_time_s"].is_number()) << r["label"];
+    EXPECT_FALSE(r["flew_off"].get<bool>());
+  }
+  const double l5 = out[0]["mean_path_length_m"].get<double>();
+  const double l15 = out[1]["mean_path_length_m"].get<double>();
+  const double l30 = out[2]["mean_path_length_m"].get<double>();
+  std::printf("mean path length: L=5 cm %.3f m, 15 cm %.3f m, 30 cm %.3f m\n",
+              l5, l15, l30);
+  // measured 1.48 / 1.41 / 1.36 m; 1 cm is far above the
+  // hover jitter (1 mm positioning noise)
+  EXPECT_GT(l5, l15 + 0.01);
+  EXPECT_GT(l15, l30 + 0.01);
+  EXPECT_TRUE(std::filesystem::exists(dir / "plots/lookahead_error.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "plots/lookahead_3d.png"));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
