@@ -41,6 +41,19 @@ void Declare(ParamSet& p) {
 void Run(RunContext& ctx) {
   HuntSetup setup = HuntSetupFromParams(ctx.params, ctx.seed, ctx.duration);
   setup.visuals = ctx.video;
+  // avoidance reaching near the solid's edge pushes neighbours off their
+  // vertices: 20 hunters at l = 0.6 m (edges of 0.43 m) with d' = 0.4 m
+  // encircle after 21 s, with d' = 0.35 m after 4.4 s (docs/HUNTING.md)
+  const double edge =
+      hunt::EdgeLength(hunt::SolidForCount(setup.hunters), setup.l);
+  const bool crowded = setup.avoidance && setup.flocking.d > 0.9 * edge;
+  if (crowded) {
+    ctx.folder.Log(
+        "hunt: note: avoid.distance " + FormatDouble(setup.flocking.d) +
+        " m is within 10 % of the solid's edge length " + FormatDouble(edge) +
+        " m: neighbours near their vertices repel each other "
+        "(raise hunt.l or lower avoid.distance)");
+  }
   HuntRun run(setup);
   HuntWorld& world = run.world();
   HuntLog log(ctx.folder.Path("hunt.csv"), setup.hunters);
@@ -70,6 +83,8 @@ void Run(RunContext& ctx) {
   ctx.metrics["hunters"] = setup.hunters;
   ctx.metrics["solid"] = hunt::SolidName(hunt::SolidForCount(setup.hunters));
   ctx.metrics["configuration"] = SetupLabel(setup);
+  ctx.metrics["edge_length_m"] = edge;
+  ctx.metrics["avoidance_reaches_neighbours"] = crowded;
   ctx.folder.Log("hunt: " + SetupLabel(setup) + ", " +
                  FormatDouble(summary.simulated_s / wall) +
                  "x real time (video: " + (video ? "yes" : "no") + ")");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <set>
@@ -74,6 +75,29 @@ TEST(HuntRunTest, FourHuntersEncircleStaticTargetWithoutCollision) {
     EXPECT_EQ(m.collisions, 0) << "design " << design;
     EXPECT_GT(m.min_distance_m, 0.15) << "design " << design;
     EXPECT_LT(m.final_error_max_m, 0.1) << "design " << design;
+  }
+}
+
+// The seed claims the method generalises to other solids: octahedron,
+// cube, icosahedron and dodecahedron on the plant. 20 hunters sit 0.43 m
+// apart on a dodecahedron of l = 0.6 m, within 10 % of the default
+// avoidance distance 0.4 m, where neighbours keep pushing each other off
+// their vertices (encircled only after 21 s, measured); with d' = 0.35 m
+// they encircle in 4.4 s.
+TEST(HuntRunTest, EverySolidEncirclesWithoutCollision) {
+  for (const int n : {6, 8, 12, 20}) {
+    HuntSetup s = StaticFour(1);
+    s.hunters = n;
+    if (n == 20) s.flocking.d = 0.35;
+    const HuntSummary m = RunHunt(s);
+    std::printf("%d hunters: encircled after %.2f s, min distance %.3f m\n", n,
+                m.encircle_time_s, m.min_distance_m);
+    EXPECT_TRUE(m.encircled) << n;
+    EXPECT_LT(m.encircle_time_s, kEncircleLimitS) << n;
+    EXPECT_TRUE(m.formed_at_end) << n;
+    EXPECT_EQ(m.collisions, 0) << n;
+    // the collision boxes are 0.1 m wide; avoidance keeps far more
+    EXPECT_GT(m.min_distance_m, 0.3) << n;
   }
 }
 
