@@ -139,18 +139,24 @@ void HuntLog::SavePlots(
 
 std::vector<ComparisonRow> RunComparison(const HuntSetup& base) {
   std::vector<ComparisonRow> rows;
-  for (int design : {1, 2, 3}) {
-    for (TargetMotion motion : {TargetMotion::kStatic, TargetMotion::kCircle}) {
-      for (bool avoid : {true, false}) {
-        for (bool downwash : {false, true}) {
-          HuntSetup s = base;
-          s.visuals = false;  // no video in the grid
-          s.design = design == 3 ? 1 : design;
-          s.improvement = design == 3;
-          s.motion = motion;
-          s.avoidance = avoid;
-          s.downwash = downwash;
-          rows.push_back({s, RunHunt(s)});
+  // from the ring nobody comes near anybody, so avoidance and downwash
+  // change nothing there; the cluster start makes paths cross
+  for (bool cluster : {false, true}) {
+    for (int design : {1, 2, 3}) {
+      for (TargetMotion motion :
+           {TargetMotion::kStatic, TargetMotion::kCircle}) {
+        for (bool avoid : {true, false}) {
+          for (bool downwash : {false, true}) {
+            HuntSetup s = base;
+            s.visuals = false;  // no video in the grid
+            s.cluster_start = cluster;
+            s.design = design == 3 ? 1 : design;
+            s.improvement = design == 3;
+            s.motion = motion;
+            s.avoidance = avoid;
+            s.downwash = downwash;
+            rows.push_back({s, RunHunt(s)});
+          }
         }
       }
     }
@@ -168,16 +174,18 @@ std::string ComparisonMarkdown(const std::vector<ComparisonRow>& rows) {
       << ", " << s.duration << " s simulated; times from the start of hunting ("
       << s.hunt_start_s << " s).\n\n";
   }
-  o << "| reference | target | avoidance | downwash | encircled [s] | formed "
+  o << "| start | reference | target | avoidance | downwash | encircled [s] | "
+       "formed "
        "at end "
        "| final err mean/max [m] | arrival spread [s] | min dist [m] | "
        "switches "
        "| collisions |\n";
-  o << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  o << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ComparisonRow& r : rows) {
     const HuntSummary& m = r.summary;
-    o << "| " << Reference(r.setup) << " | " << MotionName(r.setup.motion)
-      << " | " << (r.setup.avoidance ? "on" : "off") << " | "
+    o << "| " << (r.setup.cluster_start ? "cluster" : "ring") << " | "
+      << Reference(r.setup) << " | " << MotionName(r.setup.motion) << " | "
+      << (r.setup.avoidance ? "on" : "off") << " | "
       << (r.setup.downwash ? "on" : "off") << " | " << Fmt(m.encircle_time_s)
       << " | " << (m.formed_at_end ? "yes" : "no") << " | "
       << Fmt(m.final_error_mean_m, "%.3f") << " / "
