@@ -128,18 +128,16 @@ BENCHMARK(BM_LeanFirmwareHover)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->MinTime(1.0);
 }  // namespace pg
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  pg::bench::RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  for (const char* n : {"1", "4", "16", "64"}) {
-    reporter.PrintRatio(std::string("BM_FirmwareHover/") + n,
-                        std::string("BM_BareHover/") + n + "/1");
-    reporter.PrintRatio(std::string("BM_FirmwareHover/") + n,
-                        std::string("BM_BareHover/") + n + "/0");
-    // lean plant with firmware against the full plant's bare step
-    reporter.PrintRatio(std::string("BM_LeanFirmwareHover/") + n,
-                        std::string("BM_BareHover/") + n + "/1");
-  }
-  benchmark::Shutdown();
-  return 0;
+  return pg::bench::RunBenchmarks(
+      argc, argv, [](const pg::bench::RatioReporter& reporter) {
+        for (const char* n : {"1", "4", "16", "64"}) {
+          reporter.PrintRatio(std::string("BM_FirmwareHover/") + n,
+                              std::string("BM_BareHover/") + n + "/1");
+          reporter.PrintRatio(std::string("BM_FirmwareHover/") + n,
+                              std::string("BM_BareHover/") + n + "/0");
+          // lean plant with firmware against the full plant's bare step
+          reporter.PrintRatio(std::string("BM_LeanFirmwareHover/") + n,
+                              std::string("BM_BareHover/") + n + "/1");
+        }
+      });
 }

@@ -75,16 +75,15 @@ BENCHMARK(BM_FitWarmPredict)->Arg(300)->Arg(700)->Unit(benchmark::kMillisecond);
 }  // namespace pg
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  pg::bench::RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  for (const char* n : {"BM_FitColdPredict/300", "BM_FitColdPredict/700",
-                        "BM_FitWarmPredict/300", "BM_FitWarmPredict/700"}) {
-    const double r = reporter.Rate(n);
-    std::printf("%-24s %.3f ms per prediction (goal < 5 ms)\n", n,
-                r > 0 ? 1e3 / r : 0.0);
-  }
-  reporter.PrintRatio("BM_FitWarmPredict/700", "BM_SeedPredict/700");
-  benchmark::Shutdown();
-  return 0;
+  return pg::bench::RunBenchmarks(
+      argc, argv, [](const pg::bench::RatioReporter& reporter) {
+        for (const char* n :
+             {"BM_FitColdPredict/300", "BM_FitColdPredict/700",
+              "BM_FitWarmPredict/300", "BM_FitWarmPredict/700"}) {
+          const double r = reporter.Rate(n);
+          std::printf("%-24s %.3f ms per prediction (goal < 5 ms)\n", n,
+                      r > 0 ? 1e3 / r : 0.0);
+        }
+        reporter.PrintRatio("BM_FitWarmPredict/700", "BM_SeedPredict/700");
+      });
 }

@@ -88,14 +88,13 @@ BENCHMARK(BM_HuntRun)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 }  // namespace pg
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  pg::bench::RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  reporter.PrintRatio("BM_HuntRun", "BM_BareStep");
-  const double dt = pg::DefaultSetup().timestep;
-  for (const char* name : {"BM_HuntRun", "BM_BareStep"}) {
-    std::printf("real time %-12s = %.1fx\n", name, reporter.Rate(name) * dt);
-  }
-  benchmark::Shutdown();
-  return 0;
+  return pg::bench::RunBenchmarks(
+      argc, argv, [](const pg::bench::RatioReporter& reporter) {
+        reporter.PrintRatio("BM_HuntRun", "BM_BareStep");
+        const double dt = pg::DefaultSetup().timestep;
+        for (const char* name : {"BM_HuntRun", "BM_BareStep"}) {
+          std::printf("real time %-12s = %.1fx\n", name,
+                      reporter.Rate(name) * dt);
+        }
+      });
 }

@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -40,6 +41,20 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
   std::map<std::string, benchmark::Counter> rates;
 };
+
+// The body of a benchmark binary's main: runs the benchmarks selected on
+// the command line through a RatioReporter, then `report` (ratios and
+// derived figures printed from the measured rates).
+inline int RunBenchmarks(
+    int argc, char** argv,
+    const std::function<void(const RatioReporter&)>& report) {
+  benchmark::Initialize(&argc, argv);
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  report(reporter);
+  benchmark::Shutdown();
+  return 0;
+}
 
 }  // namespace pg::bench
 

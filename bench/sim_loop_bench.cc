@@ -52,11 +52,9 @@ BENCHMARK(BM_SimulationStep)->Arg(0)->Arg(1)->MinTime(1.0);
 }  // namespace pg
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  pg::bench::RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  reporter.PrintRatio("BM_SimulationStep/0", "BM_BareMjStep");
-  reporter.PrintRatio("BM_SimulationStep/1", "BM_BareMjStep");
-  benchmark::Shutdown();
-  return 0;
+  return pg::bench::RunBenchmarks(
+      argc, argv, [](const pg::bench::RatioReporter& reporter) {
+        reporter.PrintRatio("BM_SimulationStep/0", "BM_BareMjStep");
+        reporter.PrintRatio("BM_SimulationStep/1", "BM_BareMjStep");
+      });
 }

@@ -109,19 +109,18 @@ BENCHMARK(BM_TrackerWindowed)->Unit(benchmark::kMicrosecond);
 
 int main(int argc, char** argv) {
   cv::setNumThreads(1);
-  benchmark::Initialize(&argc, argv);
-  pg::bench::RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  const auto& f = pg::GetFrames();
-  double area = 0;
-  for (size_t k = 3; k < f.windows.size(); ++k) area += f.windows[k].area();
-  std::printf("mean window %.0f px^2 (%.2f%% of the frame)\n",
-              area / (f.windows.size() - 3),
-              100.0 * area / (f.windows.size() - 3) / (1920.0 * 1200.0));
-  reporter.PrintRatio("BM_TrackerWholeFrame", "BM_BareWholeFrame");
-  reporter.PrintRatio("BM_TrackerWindowed", "BM_BareWindow");
-  reporter.PrintRatio("BM_TrackerWindowed", "BM_TrackerWholeFrame");
-  reporter.PrintRatio("BM_TrackerWindowed", "BM_BareWholeFrame");
-  benchmark::Shutdown();
-  return 0;
+  return pg::bench::RunBenchmarks(
+      argc, argv, [](const pg::bench::RatioReporter& reporter) {
+        const auto& f = pg::GetFrames();
+        double area = 0;
+        for (size_t k = 3; k < f.windows.size(); ++k)
+          area += f.windows[k].area();
+        std::printf("mean window %.0f px^2 (%.2f%% of the frame)\n",
+                    area / (f.windows.size() - 3),
+                    100.0 * area / (f.windows.size() - 3) / (1920.0 * 1200.0));
+        reporter.PrintRatio("BM_TrackerWholeFrame", "BM_BareWholeFrame");
+        reporter.PrintRatio("BM_TrackerWindowed", "BM_BareWindow");
+        reporter.PrintRatio("BM_TrackerWindowed", "BM_TrackerWholeFrame");
+        reporter.PrintRatio("BM_TrackerWindowed", "BM_BareWholeFrame");
+      });
 }
