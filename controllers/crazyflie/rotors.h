@@ -14,8 +14,10 @@
 //   f_k' = (u_k - f_k) / tau, u_k = command clamped to [0, MaxMotorThrust()]
 //   force  = R e_z sum f_k                                  [N, world]
 //   torque = (sum y_k f_k, -sum x_k f_k, sum c_k f_k)       [N m, body]
-// with c_k = -spin_k THRUST2TORQUE, integrated like MuJoCo's act (explicit
-// Euler, once per physics step, after the step: PlantState).
+// with c_k = -spin_k THRUST2TORQUE, integrated like MuJoCo's act under
+// Euler and implicit (explicit Euler, once per physics step, after the
+// step: PlantState). Under RK4 MuJoCo would integrate act in the stages;
+// here the thrust is held through them.
 #ifndef CONTROLLERS_CRAZYFLIE_ROTORS_H_
 #define CONTROLLERS_CRAZYFLIE_ROTORS_H_
 
