@@ -1,5 +1,9 @@
 #include "controllers/crazyflie/lean_plant.h"
 
+#include <string>
+
+#include "src/sim/random.h"
+
 namespace pg::cf {
 
 void MakeLean(SwarmConfig& sc, bool visuals) {
@@ -21,6 +25,15 @@ LeanPlant::LeanPlant(Simulation& sim, int n, double motor_tau)
 void LeanPlant::Configure(FirmwareConfig& fc) const {
   fc.rotors = rotors_;
   fc.accelerometers = accelerometers_;
+}
+
+std::shared_ptr<CrazyflieFirmware> LeanPlant::MakeFirmware(
+    int i, FirmwareConfig base, std::uint64_t seed) const {
+  base.drone = i;
+  Configure(base);
+  base.positioning.seed = StreamSeed(seed, "positioning/" + std::to_string(i));
+  base.radio.seed = StreamSeed(seed, "radio/" + std::to_string(i));
+  return std::make_shared<CrazyflieFirmware>(base);
 }
 
 void LeanPlant::AddAero(Simulation& sim,

@@ -9,6 +9,7 @@
 #ifndef CONTROLLERS_CRAZYFLIE_LEAN_PLANT_H_
 #define CONTROLLERS_CRAZYFLIE_LEAN_PLANT_H_
 
+#include <cstdint>
 #include <memory>
 
 #include "controllers/crazyflie/accelerometers.h"
@@ -30,6 +31,10 @@ class LeanPlant {
   LeanPlant(Simulation& sim, int n, double motor_tau = kMotorTau);
   // points a firmware at the rotors and accelerometers
   void Configure(FirmwareConfig& fc) const;
+  // the firmware of drone i on this plant: `base` with the drone index and
+  // the random streams "positioning/<i>" and "radio/<i>" of the run's seed
+  std::shared_ptr<CrazyflieFirmware> MakeFirmware(int i, FirmwareConfig base,
+                                                  std::uint64_t seed) const;
   // an aerodynamic model reading the rotors' thrust, attached to the sim
   void AddAero(Simulation& sim, std::shared_ptr<RotorForceModel> model) const;
   const std::shared_ptr<Rotors>& rotors() const { return rotors_; }

@@ -10,7 +10,6 @@
 #include "controllers/crazyflie/thrust_map.h"
 #include "src/sim/free_body.h"
 #include "src/sim/model.h"
-#include "src/sim/random.h"
 
 namespace pg::hunt_exp {
 namespace {
@@ -132,18 +131,13 @@ HuntWorld::HuntWorld(const HuntSetup& setup) : setup_(setup) {
   auto model = LoadModelString(cf::CrazyflieMjcf(sc), "hunt");
   sim_ = std::make_unique<Simulation>(model);
   plant_ = std::make_unique<cf::LeanPlant>(*sim_, n + 1);
+  cf::FirmwareConfig fc;
+  fc.period_s = setup.timestep;
+  fc.positioning.noise = setup.positioning_noise;
+  fc.positioning.noise_std_m = setup.positioning_std;
   std::vector<cf::CrazyflieFirmware*> raw;
   for (int i = 0; i <= n; ++i) {
-    cf::FirmwareConfig fc;
-    fc.drone = i;
-    fc.period_s = setup.timestep;
-    plant_->Configure(fc);
-    fc.positioning.noise = setup.positioning_noise;
-    fc.positioning.noise_std_m = setup.positioning_std;
-    fc.positioning.seed =
-        StreamSeed(setup.seed, "positioning/" + std::to_string(i));
-    fc.radio.seed = StreamSeed(setup.seed, "radio/" + std::to_string(i));
-    firmware_.push_back(std::make_shared<cf::CrazyflieFirmware>(fc));
+    firmware_.push_back(plant_->MakeFirmware(i, fc, setup.seed));
     raw.push_back(firmware_.back().get());
   }
   // host script first, then the firmware of every drone

@@ -147,20 +147,15 @@ SwarmFlight::SwarmFlight(const SwarmSetup& setup)
   plant_ = std::make_unique<cf::LeanPlant>(*sim_, n);
 
   // host script first, then one firmware per drone
+  cf::FirmwareConfig fc;
+  fc.period_s = setup.timestep;
+  fc.positioning.noise = setup.positioning_noise;
+  fc.positioning.noise_std_m = setup.positioning_std;
+  fc.radio.latency_s = setup.radio_latency;
+  fc.radio.loss = setup.radio_loss;
   std::vector<cf::CrazyflieFirmware*> raw;
   for (int i = 0; i < n; ++i) {
-    cf::FirmwareConfig fc;
-    fc.drone = i;
-    fc.period_s = setup.timestep;
-    plant_->Configure(fc);
-    fc.positioning.noise = setup.positioning_noise;
-    fc.positioning.noise_std_m = setup.positioning_std;
-    fc.positioning.seed =
-        StreamSeed(setup.seed, "positioning/" + std::to_string(i));
-    fc.radio.latency_s = setup.radio_latency;
-    fc.radio.loss = setup.radio_loss;
-    fc.radio.seed = StreamSeed(setup.seed, "radio/" + std::to_string(i));
-    firmware_.push_back(std::make_shared<cf::CrazyflieFirmware>(fc));
+    firmware_.push_back(plant_->MakeFirmware(i, fc, setup.seed));
     raw.push_back(firmware_.back().get());
   }
   script_ = std::make_shared<SwarmScript>(setup_, formation_, raw);

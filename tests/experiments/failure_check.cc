@@ -19,17 +19,14 @@
 #include <vector>
 
 #include "src/io/csv_log.h"
+#include "tests/experiments/check.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-int failures = 0;
-
-void Check(bool ok, const std::string& what) {
-  std::cout << (ok ? "ok   " : "FAIL ") << what << "\n";
-  if (!ok) ++failures;
-}
+using pg::test::Check;
+using pg::test::failures;
 
 // starts the binary; when delay_s >= 0 sends SIGINT after that long
 int RunWith(const std::vector<std::string>& args, double delay_s) {

@@ -15,17 +15,14 @@
 #include <vector>
 
 #include "src/io/csv_log.h"
+#include "tests/experiments/check.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-int failures = 0;
-
-void Check(bool ok, const std::string& what) {
-  std::cout << (ok ? "ok   " : "FAIL ") << what << "\n";
-  if (!ok) ++failures;
-}
+using pg::test::Check;
+using pg::test::failures;
 
 int Exec(const std::string& cmd) {
   const int status = std::system((cmd + " >/dev/null 2>&1").c_str());
