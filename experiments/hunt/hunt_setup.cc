@@ -3,8 +3,8 @@
 namespace pg::hunt_exp {
 
 void DeclareHuntParams(ParamSet& p) {
-  p.AddInt("hunt.hunters", 4, "hunters (4, 6, 8, 12, 20: the platonic solids)",
-           4, 20);
+  p.AddIntChoice("hunt.hunters", 4, {4, 6, 8, 12, 20},
+                 "hunters: the vertex counts of the platonic solids");
   p.AddInt("hunt.design", 1,
            "1: offline waypoints + pure pursuit; 2: online look-ahead", 1, 2);
   p.AddBool(

@@ -113,6 +113,14 @@ void ParamSet::AddInt(const std::string& key, std::int64_t def,
   Add(key, std::move(p));
 }
 
+void ParamSet::AddIntChoice(const std::string& key, std::int64_t def,
+                            const std::vector<std::int64_t>& choices,
+                            const std::string& help) {
+  Param p{def, def, help, {}};
+  for (std::int64_t c : choices) p.choices.push_back(std::to_string(c));
+  Add(key, std::move(p));
+}
+
 void ParamSet::AddDouble(const std::string& key, double def,
                          const std::string& help, double lo, double hi) {
   Param p{def, def, help, {}};
@@ -189,8 +197,10 @@ void ParamSet::Assign(const std::string& key, Param& p, Value v,
       throw Error(msg.str());
     }
   }
-  if (v.index() == 3 && !p.choices.empty()) {
-    const auto& s = std::get<std::string>(v);
+  if ((v.index() == 1 || v.index() == 3) && !p.choices.empty()) {
+    const std::string s = v.index() == 1
+                              ? std::to_string(std::get<std::int64_t>(v))
+                              : std::get<std::string>(v);
     bool ok = false;
     for (const auto& c : p.choices) ok = ok || c == s;
     if (!ok) {

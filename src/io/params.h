@@ -29,6 +29,11 @@ class ParamSet {
                  double hi = std::numeric_limits<double>::infinity());
   void AddString(const std::string& key, const std::string& def,
                  const std::string& help);
+  // an integer restricted to `choices` (e.g. the platonic solids' vertex
+  // counts)
+  void AddIntChoice(const std::string& key, std::int64_t def,
+                    const std::vector<std::int64_t>& choices,
+                    const std::string& help);
   // a string restricted to `choices`
   void AddChoice(const std::string& key, const std::string& def,
                  const std::vector<std::string>& choices,

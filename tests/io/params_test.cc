@@ -84,6 +84,19 @@ TEST(ParamsTest, BadValuesAreNamed) {
   EXPECT_EQ(p.GetDouble("ball.speed"), 5.0);
 }
 
+TEST(ParamsTest, IntegerChoicesAreEnforced) {
+  ParamSet p;
+  p.AddIntChoice("hunt.hunters", 4, {4, 6, 8, 12, 20}, "hunters");
+  p.SetAssignment("hunt.hunters=12", "--set");
+  EXPECT_EQ(p.GetInt("hunt.hunters"), 12);
+  EXPECT_THAT(ErrorOf([&] { p.SetAssignment("hunt.hunters=5", "--set"); }),
+              HasSubstr("'5' is not one of 4, 6, 8, 12, 20"));
+  EXPECT_THAT(ErrorOf([&] { p.SetAssignment("hunt.hunters=six", "--set"); }),
+              HasSubstr("not an integer"));
+  EXPECT_EQ(p.GetInt("hunt.hunters"), 12);
+  EXPECT_THAT(p.HelpText(), HasSubstr("one of {4, 6, 8, 12, 20}"));
+}
+
 TEST(ParamsTest, TomlRoundTripReproducesEveryValue) {
   ParamSet p = Example();
   p.SetAssignment("ball.speed=0.1", "--set");  // not exact in binary
