@@ -8,6 +8,7 @@
 #   pg_io      command line, parameters, run folders, plots    pg_sim, CLI11, toml++, json
 #   pg_render  offscreen rendering, video                       pg_sim, pg_io, OpenCV, FFmpeg
 #   pg_linsys  linear systems                                   Eigen
+#   pg_opt     PSO, genetic algorithm, parallel rollouts        Eigen, threads
 #   pg_fit     residuals, estimation, noise                     pg_sim, Ceres
 #   pg_run     the run loop: time, Ctrl-C, logs, video          pg_sim, pg_io, pg_render
 function(pg_module module)
@@ -31,9 +32,10 @@ pg_module(render pg_sim pg_io ${OpenCV_LIBS} PkgConfig::LIBAV Threads::Threads
 target_include_directories(pg_render SYSTEM PUBLIC ${OSMESA_INCLUDE_DIRS}
                            ${EGL_INCLUDE_DIRS})
 pg_module(linsys Eigen3::Eigen)
+pg_module(opt Eigen3::Eigen Threads::Threads)
 pg_module(fit pg_sim Ceres::ceres Eigen3::Eigen)
 pg_module(run pg_sim pg_io pg_render)
 
 add_library(pg_core INTERFACE)
 target_link_libraries(pg_core INTERFACE pg_sim pg_io pg_render pg_linsys
-                      pg_fit pg_run)
+                      pg_fit pg_run pg_opt)

@@ -1,0 +1,5 @@
+list(APPEND PG_CORE_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/thread_pool.cc
+  ${CMAKE_CURRENT_LIST_DIR}/problem.cc
+  ${CMAKE_CURRENT_LIST_DIR}/pso.cc
+  ${CMAKE_CURRENT_LIST_DIR}/genetic.cc)
