@@ -1,0 +1,3 @@
+pg_add_test(fl_lqr_test
+  ${CMAKE_CURRENT_LIST_DIR}/fl_lqr_test.cc
+  ${CMAKE_CURRENT_LIST_DIR}/convergence_rate_test.cc)
