@@ -2,4 +2,7 @@ list(APPEND PG_CONTROLLER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/seed_quad.cc
   ${CMAKE_CURRENT_LIST_DIR}/closed_loop.cc
   ${CMAKE_CURRENT_LIST_DIR}/fl_lqr.cc
-  ${CMAKE_CURRENT_LIST_DIR}/convergence_rate.cc)
+  ${CMAKE_CURRENT_LIST_DIR}/convergence_rate.cc
+  ${CMAKE_CURRENT_LIST_DIR}/fuzzy.cc
+  ${CMAKE_CURRENT_LIST_DIR}/comparison.cc
+  ${CMAKE_CURRENT_LIST_DIR}/tuning.cc)
