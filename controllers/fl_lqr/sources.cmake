@@ -5,4 +5,5 @@ list(APPEND PG_CONTROLLER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/convergence_rate.cc
   ${CMAKE_CURRENT_LIST_DIR}/fuzzy.cc
   ${CMAKE_CURRENT_LIST_DIR}/comparison.cc
-  ${CMAKE_CURRENT_LIST_DIR}/tuning.cc)
+  ${CMAKE_CURRENT_LIST_DIR}/tuning.cc
+  ${CMAKE_CURRENT_LIST_DIR}/mujoco_quad.cc)
