@@ -1,0 +1,140 @@
+#include "experiments/fl_lqr_pso/mujoco_mode.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "controllers/fl_lqr/comparison.h"
+#include "controllers/fl_lqr/mujoco_quad.h"
+#include "experiments/fl_lqr_pso/outputs.h"
+#include "src/io/plot.h"
+#include "src/io/provenance.h"
+#include "src/render/recorder.h"
+#include "src/run/run_loop.h"
+#include "src/sim/model.h"
+
+namespace pg::fl_lqr_pso {
+namespace {
+
+using fl_lqr::FlLqrController;
+using fl_lqr::SeedQuadParams;
+
+std::shared_ptr<mjModel> QuadModel(const Setup& s) {
+  auto m = CopyModel(LoadModelFile(MjcfPath("fl_quad.xml")).get());
+  m->opt.timestep = s.timestep_s;
+  return m;
+}
+
+// One MuJoCo flight of `law` from the seed's initial state; every step's
+// seed state and input are kept. Logged to mujoco_<name>.csv, filmed when
+// `video`.
+Flight FlyMujoco(RunContext& ctx, const Setup& s, const std::string& name,
+                 const std::string& label,
+                 std::shared_ptr<fl_lqr::ControlLaw> law, bool video) {
+  Simulation sim(QuadModel(s));
+  auto ctrl = std::make_shared<fl_lqr::SeedLawController>(law, s.timestep_s);
+  sim.AddController(ctrl);
+  const int body = RequireId(sim.model(), mjOBJ_BODY, "quad", "fl_lqr_pso");
+  fl_lqr::SetSeedState(sim.model(), sim.data(), body,
+                       fl_lqr::SeedInitialState());
+  mj_forward(sim.model(), sim.data());
+  sim.Start();
+  Flight f{name, label, {}};
+  auto keep = [&](Simulation& sm) {
+    f.trajectory.t.push_back(sm.step_time());
+    f.trajectory.x.push_back(fl_lqr::SeedStateOf(sm.model(), sm.data(), body));
+    f.trajectory.u.push_back(ctrl->last_input());
+  };
+  // the first row: the state at t = 0 with the input computed there
+  ctrl->Compute(sim.model(), sim.data());
+  keep(sim);
+  RunLoop loop(sim, {ctx.duration, "fl_lqr_pso " + name, ctx.progress});
+  loop.Add(keep, 1);
+  if (video) {
+    loop.Record(std::make_unique<Recorder>(
+                    sim.model(), ctx.folder.Path("fl_lqr_mujoco.mp4"),
+                    VideoOptionsFromParams(ctx.params),
+                    std::vector<CameraView>{
+                        CameraView::Tracking("quad", 2.5, 135, -20)}),
+                [&] {
+                  const fl_lqr::Output h =
+                      fl_lqr::Outputs(f.trajectory.x.back());
+                  return std::vector<std::string>{
+                      label, "h = " + FormatReadable(h[0], 3) + " " +
+                                 FormatReadable(h[1], 3) + " " +
+                                 FormatReadable(h[2], 3) + " " +
+                                 FormatReadable(h[3], 3)};
+                });
+  }
+  loop.Run();
+  f.trajectory.x.resize(f.trajectory.t.size());
+  return f;
+}
+
+fl_lqr::Trajectory FlyOde(const Setup& s, const SeedQuadParams& plant,
+                          const fl_lqr::FlLqrParams& design, double duration) {
+  FlLqrController law(plant, design);
+  fl_lqr::ClosedLoopOptions o;
+  o.dt = s.timestep_s;
+  o.duration = duration;
+  return fl_lqr::SimulateClosedLoop(plant, law, fl_lqr::SeedInitialState(), o);
+}
+
+void CompareWithOde(RunContext& ctx, const Flight& mj,
+                    const fl_lqr::Trajectory& ode) {
+  double dh = 0.0, dangle = 0.0, dpos = 0.0;
+  const std::size_t n = std::min(mj.trajectory.t.size(), ode.t.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    const fl_lqr::State& a = mj.trajectory.x[k];
+    const fl_lqr::State& b = ode.x[k];
+    dh = std::max(
+        dh, (fl_lqr::Outputs(a) - fl_lqr::Outputs(b)).cwiseAbs().maxCoeff());
+    for (int i : {0, 2, 4}) dangle = std::max(dangle, std::abs(a[i] - b[i]));
+    for (int i : {6, 8, 10}) dpos = std::max(dpos, std::abs(a[i] - b[i]));
+  }
+  ctx.metrics["mujoco_vs_ode"] = {{"max_output_gap", dh},
+                                  {"max_angle_gap_rad", dangle},
+                                  {"max_position_gap_m", dpos}};
+  Flight o{"ode", "seed ODE (RK4), same coefficients and law", ode};
+  std::vector<PlotFigure> figs;
+  for (int i = 0; i < 4; ++i) {
+    PlotFigure fig{"MuJoCo vs seed ODE: h" + std::to_string(i + 1),
+                   "t [s]",
+                   "h" + std::to_string(i + 1),
+                   {}};
+    for (const Flight* f : {&mj, static_cast<const Flight*>(&o)}) {
+      PlotSeries ps{f->label, {}, {}, "lines", f == &mj ? 1 : 2};
+      const std::size_t stride =
+          std::max<std::size_t>(1, f->trajectory.t.size() / 2000);
+      for (std::size_t k = 0; k < f->trajectory.t.size(); k += stride) {
+        ps.x.push_back(f->trajectory.t[k]);
+        ps.y.push_back(fl_lqr::Outputs(f->trajectory.x[k])[i]);
+      }
+      fig.series.push_back(ps);
+    }
+    fig.height = 300;
+    figs.push_back(fig);
+  }
+  SavePlots(figs, ctx.folder.Path("plots/mujoco_vs_ode.png"));
+}
+
+}  // namespace
+
+void RunMujocoMode(RunContext& ctx, const Setup& s) {
+  SeedQuadParams body = fl_lqr::CoefficientsOfBody(
+      LoadModelFile(MjcfPath("fl_quad.xml")).get(), 1);
+  body.disturbance_amplitude = 0.0;  // no disturbances on the MuJoCo plant
+  std::vector<Flight> flights;
+  flights.push_back(FlyMujoco(
+      ctx, s, "mujoco_fl_lqr", "MuJoCo, FL-LQR on the body's coefficients",
+      std::make_shared<FlLqrController>(body, s.design), ctx.video));
+  flights.push_back(FlyMujoco(
+      ctx, s, "mujoco_seed_design",
+      "MuJoCo, FL-LQR on the seed's coefficients (Jz 0.216)",
+      std::make_shared<FlLqrController>(SeedQuadParams{}, s.design), false));
+  WriteFlights(ctx, flights, "mujoco_", "comparison_mujoco.md");
+  CompareWithOde(ctx, flights[0],
+                 FlyOde(s, body, s.design, flights[0].trajectory.t.back()));
+}
+
+}  // namespace pg::fl_lqr_pso

@@ -1,0 +1,93 @@
+#include "experiments/fl_lqr_pso/setup.h"
+
+namespace pg::fl_lqr_pso {
+namespace {
+
+ParamBinding<opt::PsoOptions> PsoOptionParams() {
+  using O = opt::PsoOptions;
+  ParamBinding<O> b;
+  b.Bind("pso.particles", &O::particles, "", {2, 10000}, "swarm size m");
+  b.Bind("pso.iterations", &O::iterations, "", {1, 100000}, "updates T_max");
+  b.Bind("pso.w_start", &O::w_start, "", {0.0, 2.0},
+         "initial inertia weight (eq. 7)");
+  b.Bind("pso.w_end", &O::w_end, "", {0.0, 2.0},
+         "final inertia weight (eq. 7)");
+  b.Bind("pso.c1", &O::c1, "", {0.0, 4.0}, "cognitive learning factor");
+  b.Bind("pso.c2", &O::c2, "", {0.0, 4.0}, "social learning factor");
+  b.Bind("pso.v_max_fraction", &O::v_max_fraction, "", {1e-6, 1.0},
+         "v_max as a fraction of the box width");
+  b.Bind("pso.workers", &O::workers, "", {1, 256},
+         "threads evaluating candidates (results do not depend on it)");
+  return b;
+}
+
+ParamBinding<fl_lqr::RolloutFitness> RolloutParams() {
+  using R = fl_lqr::RolloutFitness;
+  ParamBinding<R> b;
+  b.Bind("pso.rollout_duration_s", &R::duration, "s", {0.1, 100.0},
+         "length of one rollout (fitness rollout)");
+  b.Bind("pso.rollout_rho", &R::rho, "", {0.0, 1e6},
+         "weight of the input energy (fitness rollout)");
+  return b;
+}
+
+ParamBinding<PsoSetup> PsoParams() {
+  using P = PsoSetup;
+  ParamBinding<P> b;
+  b.Include(&P::options, PsoOptionParams());
+  b.Bind("pso.q_min", &P::q_min, "", {1e-6, 1e6}, "lower bound of Q");
+  b.Bind("pso.q_max", &P::q_max, "", {1e-6, 1e6}, "upper bound of Q");
+  b.Bind("pso.r_min", &P::r_min, "", {1e-6, 1e6}, "lower bound of R");
+  b.Bind("pso.r_max", &P::r_max, "", {1e-6, 1e6}, "upper bound of R");
+  b.Bind("pso.fitness", &P::fitness, {"seed_rate", "rollout"},
+         "seed_rate: 1/N of Theorem 1; rollout: ISE + rho input energy of "
+         "a closed-loop run");
+  b.Include(&P::rollout, RolloutParams());
+  return b;
+}
+
+ParamBinding<fl_lqr::FlLqrParams> DesignParams() {
+  using F = fl_lqr::FlLqrParams;
+  ParamBinding<F> b;
+  b.Bind("design.epsilon", &F::epsilon, "", {1e-5, 10.0},
+         "epsilon of the epsilon-scaled LQR");
+  b.Bind("design.alpha", &F::alpha, "", {1e-6, 100.0}, "alpha, A_c = -alpha");
+  b.Bind("design.q", &F::q, "", {0.0, 1e6}, "LQR weight Q of the flown design");
+  b.Bind("design.r", &F::r, "", {1e-6, 1e6},
+         "LQR weight R of the flown design");
+  return b;
+}
+
+ParamBinding<fl_lqr::FuzzyGains> FuzzyParams() {
+  using G = fl_lqr::FuzzyGains;
+  ParamBinding<G> b;
+  b.Bind("fuzzy.error_gain", &G::error_gain, "", {1e-6, 1e6},
+         "scale of e onto [-1, 1]");
+  b.Bind("fuzzy.rate_gain", &G::rate_gain, "", {1e-6, 1e6},
+         "scale of de/dt onto [-1, 1] (s)");
+  b.Bind("fuzzy.output_gain", &G::output_gain, "", {1e-6, 1e6},
+         "scale of the crisp output (1/s)");
+  return b;
+}
+
+}  // namespace
+
+ParamBinding<Setup> SetupParams() {
+  ParamBinding<Setup> b;
+  b.Bind("mode", &Setup::mode, {"both", "seed", "mujoco"},
+         "seed: the seed's ODE model (RK4); mujoco: mjcf/fl_quad.xml; both");
+  b.Include(&Setup::design, DesignParams());
+  b.Bind("compare.epsilon_large", &Setup::epsilon_large, "", {1e-5, 10.0},
+         "the larger epsilon of Figs. 12-15");
+  b.Bind("compare.high_gain_epsilon", &Setup::high_gain_epsilon, "",
+         {1e-5, 10.0}, "epsilon of the high-gain design (u_v only)");
+  b.Include(&Setup::fuzzy, FuzzyParams());
+  b.Bind("plant.timestep_s", &Setup::timestep_s, "s", {1e-5, 0.05},
+         "RK4 step, also the control period");
+  b.Bind("plant.disturbance_amplitude", &Setup::disturbance_amplitude, "",
+         {0.0, 100.0}, "amplitude of theta_1 = theta_2 = a sin t");
+  b.Include(&Setup::pso, PsoParams());
+  return b;
+}
+
+}  // namespace pg::fl_lqr_pso

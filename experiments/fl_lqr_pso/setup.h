@@ -1,0 +1,45 @@
+// fl_lqr_pso's parameters, declared once (src/io/param_binding.h).
+#ifndef PG_EXPERIMENTS_FL_LQR_PSO_SETUP_H_
+#define PG_EXPERIMENTS_FL_LQR_PSO_SETUP_H_
+
+#include <string>
+
+#include "controllers/fl_lqr/fl_lqr.h"
+#include "controllers/fl_lqr/fuzzy.h"
+#include "controllers/fl_lqr/tuning.h"
+#include "src/io/param_binding.h"
+#include "src/opt/pso.h"
+
+namespace pg::fl_lqr_pso {
+
+struct PsoSetup {
+  opt::PsoOptions options = Defaults();
+  // the search box standing for the seed's lost Table 1
+  double q_min = 1.0, q_max = 6.0, r_min = 1.0, r_max = 6.0;
+  std::string fitness = "seed_rate";  // or "rollout"
+  fl_lqr::RolloutFitness rollout;
+  static opt::PsoOptions Defaults() {
+    opt::PsoOptions o;
+    o.particles = 20;
+    o.iterations = 30;
+    o.workers = 2;
+    return o;
+  }
+};
+
+struct Setup {
+  std::string mode = "both";
+  fl_lqr::FlLqrParams design;        // the flown FL-LQR (seed: Q 6, R 1)
+  double epsilon_large = 0.06;       // Figs. 12-15's larger epsilon
+  double high_gain_epsilon = 0.002;  // high-gain design: u_v only
+  fl_lqr::FuzzyGains fuzzy;
+  double timestep_s = 1e-3;  // RK4 step = control period
+  double disturbance_amplitude = 1.0;
+  PsoSetup pso;
+};
+
+ParamBinding<Setup> SetupParams();
+
+}  // namespace pg::fl_lqr_pso
+
+#endif  // PG_EXPERIMENTS_FL_LQR_PSO_SETUP_H_
