@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
       "with feedback linearisation alone, high gain and a Mamdani fuzzy "
       "controller on the seed's 12-state model and on a MuJoCo quadrotor "
       "(mjcf/fl_quad.xml); --duration is each flight's length.",
-      10.0, pg::Declare, /*declares_shared_blocks=*/false};
+      10.0,
+      pg::Declare,
+      /*declares_shared_blocks=*/false,
+      pg::fl_lqr_pso::ValidateSetup};
   return pg::RunExperiment(argc, argv, spec, pg::Run);
 }

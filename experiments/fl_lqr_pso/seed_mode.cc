@@ -1,5 +1,6 @@
 #include "experiments/fl_lqr_pso/seed_mode.h"
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -7,6 +8,7 @@
 #include "controllers/fl_lqr/comparison.h"
 #include "controllers/fl_lqr/convergence_rate.h"
 #include "experiments/fl_lqr_pso/outputs.h"
+#include "src/io/plot.h"
 #include "src/io/provenance.h"
 
 namespace pg::fl_lqr_pso {
@@ -57,6 +59,53 @@ void PutDesignMetrics(RunContext& ctx, const std::string& key,
       {"delta_max", c.delta_max},
       {"rate_bound_per_s", c.rate()},
       {"error_decay_rate_per_s", fl_lqr::ErrorDecayRate(p)}};
+}
+
+// theta = a sin t on the roll acceleration (q = e2): de2/dt = -lambda e2 +
+// theta, steady amplitude a / sqrt(lambda^2 + 1). 20 s runs, amplitude
+// over the last 2 pi s.
+void EpsilonSweep(RunContext& ctx, const Setup& s) {
+  fl_lqr::SeedQuadParams plant;
+  plant.q = Eigen::Matrix<double, 12, 2>::Zero();
+  plant.q(1, 0) = 1.0;
+  plant.disturbance_amplitude = s.disturbance_amplitude;
+  const double horizon = 20.0;
+  PlotSeries measured{"measured steady amplitude of h2", {}, {}, "points"};
+  PlotSeries theory{"a / sqrt(lambda^2 + 1)", {}, {}, "lines", 2};
+  for (double eps : s.epsilon_sweep) {
+    FlLqrParams p = s.design;
+    p.epsilon = eps;
+    fl_lqr::FlLqrController law(plant, p);
+    fl_lqr::ClosedLoopOptions o;
+    o.dt = s.timestep_s;
+    o.duration = horizon;
+    const fl_lqr::Trajectory tr =
+        fl_lqr::SimulateClosedLoop(plant, law, fl_lqr::SeedInitialState(), o);
+    double peak = 0.0;
+    for (std::size_t n = 0; n < tr.t.size(); ++n) {
+      if (tr.t[n] >= horizon - 2 * M_PI) {
+        peak = std::max(peak, std::abs(fl_lqr::Outputs(tr.x[n])[1]));
+      }
+    }
+    const double lambda = fl_lqr::ErrorDecayRate(p);
+    const double expect =
+        s.disturbance_amplitude / std::sqrt(lambda * lambda + 1);
+    ctx.metrics["epsilon_sweep"].push_back(
+        {{"epsilon", eps},
+         {"lambda_per_s", lambda},
+         {"h2_amplitude", peak},
+         {"h2_amplitude_closed_form", expect}});
+    measured.x.push_back(eps);
+    measured.y.push_back(peak);
+    theory.x.push_back(eps);
+    theory.y.push_back(expect);
+  }
+  PlotFigure fig{"Disturbance on the roll channel: h2 amplitude vs epsilon",
+                 "epsilon",
+                 "amplitude of h2",
+                 {measured, theory}};
+  fig.logx = fig.logy = true;
+  SavePlot(fig, ctx.folder.Path("plots/epsilon_sweep.png"));
 }
 
 }  // namespace
@@ -113,6 +162,7 @@ void RunSeedMode(RunContext& ctx, const Setup& s) {
   WriteFlights(ctx, flights);
   WriteSeedPlots(ctx, flights, pso);
   WriteTwoStateExample(ctx);
+  EpsilonSweep(ctx, s);
 }
 
 }  // namespace pg::fl_lqr_pso

@@ -1,5 +1,8 @@
 #include "experiments/fl_lqr_pso/setup.h"
 
+#include "src/io/provenance.h"
+#include "src/sim/error.h"
+
 namespace pg::fl_lqr_pso {
 namespace {
 
@@ -81,6 +84,8 @@ ParamBinding<Setup> SetupParams() {
          "the larger epsilon of Figs. 12-15");
   b.Bind("compare.high_gain_epsilon", &Setup::high_gain_epsilon, "",
          {1e-5, 10.0}, "epsilon of the high-gain design (u_v only)");
+  b.Bind("compare.epsilon_sweep", &Setup::epsilon_sweep, "",
+         "epsilons of the disturbance-attenuation sweep");
   b.Include(&Setup::fuzzy, FuzzyParams());
   b.Bind("plant.timestep_s", &Setup::timestep_s, "s", {1e-5, 0.05},
          "RK4 step, also the control period");
@@ -88,6 +93,30 @@ ParamBinding<Setup> SetupParams() {
          {0.0, 100.0}, "amplitude of theta_1 = theta_2 = a sin t");
   b.Include(&Setup::pso, PsoParams());
   return b;
+}
+
+}  // namespace pg::fl_lqr_pso
+
+namespace pg::fl_lqr_pso {
+
+void ValidateSetup(const ParamSet& params) {
+  const Setup s = SetupParams().Read(params);
+  for (double e : s.epsilon_sweep) {
+    if (!(e > 0) || !(e <= 10)) {
+      throw pg::Error(
+          "parameter 'compare.epsilon_sweep': every epsilon must "
+          "be in (0, 10], got " +
+          FormatReadable(e));
+    }
+  }
+  if (s.epsilon_sweep.empty()) {
+    throw pg::Error("parameter 'compare.epsilon_sweep' is empty");
+  }
+  if (!(s.pso.q_min < s.pso.q_max) || !(s.pso.r_min < s.pso.r_max)) {
+    throw pg::Error(
+        "parameters 'pso.q_min' < 'pso.q_max' and 'pso.r_min' < "
+        "'pso.r_max' are required");
+  }
 }
 
 }  // namespace pg::fl_lqr_pso

@@ -3,6 +3,7 @@
 #define PG_EXPERIMENTS_FL_LQR_PSO_SETUP_H_
 
 #include <string>
+#include <vector>
 
 #include "controllers/fl_lqr/fl_lqr.h"
 #include "controllers/fl_lqr/fuzzy.h"
@@ -32,6 +33,9 @@ struct Setup {
   fl_lqr::FlLqrParams design;        // the flown FL-LQR (seed: Q 6, R 1)
   double epsilon_large = 0.06;       // Figs. 12-15's larger epsilon
   double high_gain_epsilon = 0.002;  // high-gain design: u_v only
+  // epsilons of the disturbance-attenuation sweep (theta on the roll
+  // acceleration, where it reaches an output)
+  std::vector<double> epsilon_sweep = {0.1, 0.03, 0.01, 0.006, 0.003};
   fl_lqr::FuzzyGains fuzzy;
   double timestep_s = 1e-3;  // RK4 step = control period
   double disturbance_amplitude = 1.0;
@@ -39,6 +43,9 @@ struct Setup {
 };
 
 ParamBinding<Setup> SetupParams();
+// Checks that bounds cannot express (every sweep epsilon > 0); throws
+// pg::Error naming the key.
+void ValidateSetup(const ParamSet& params);
 
 }  // namespace pg::fl_lqr_pso
 
