@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "controllers/fl_lqr/comparison.h"
+#include "controllers/fl_lqr/fuzzy.h"
 #include "controllers/fl_lqr/mujoco_quad.h"
 #include "experiments/fl_lqr_pso/outputs.h"
 #include "src/io/plot.h"
@@ -132,6 +133,17 @@ void RunMujocoMode(RunContext& ctx, const Setup& s) {
       ctx, s, "mujoco_seed_design",
       "MuJoCo, FL-LQR on the seed's coefficients (Jz 0.216)",
       std::make_shared<FlLqrController>(SeedQuadParams{}, s.design), false));
+  fl_lqr::FlLqrParams high_gain = s.design;
+  high_gain.use_lqr = false;
+  high_gain.epsilon = s.high_gain_epsilon;
+  flights.push_back(FlyMujoco(
+      ctx, s, "mujoco_high_gain",
+      "MuJoCo, high gain (epsilon " + FormatReadable(s.high_gain_epsilon) + ")",
+      std::make_shared<FlLqrController>(body, high_gain), false));
+  flights.push_back(FlyMujoco(
+      ctx, s, "mujoco_fuzzy", "MuJoCo, Mamdani fuzzy",
+      std::make_shared<fl_lqr::FuzzyController>(body, s.fuzzy, s.timestep_s),
+      false));
   WriteFlights(ctx, flights, "mujoco_", "comparison_mujoco.md");
   CompareWithOde(ctx, flights[0],
                  FlyOde(s, body, s.design, flights[0].trajectory.t.back()));
