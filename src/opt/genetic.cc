@@ -59,6 +59,24 @@ void Breed(const Eigen::VectorXd& p, const Eigen::VectorXd& q,
   }
 }
 
+// `count` children of tournament-selected pairs, bred and mutated.
+std::vector<Eigen::VectorXd> Children(const std::vector<Eigen::VectorXd>& pop,
+                                      const std::vector<double>& f, int count,
+                                      const Bounds& b, const GaOptions& o,
+                                      double sigma, SearchRng& rng) {
+  std::vector<Eigen::VectorXd> children;
+  while (static_cast<int>(children.size()) < count) {
+    Eigen::VectorXd c1, c2;
+    Breed(pop[Tournament(f, o.tournament, rng)],
+          pop[Tournament(f, o.tournament, rng)], o, rng, c1, c2);
+    Mutate(c1, b, o, sigma, rng);
+    Mutate(c2, b, o, sigma, rng);
+    children.push_back(c1);
+    if (static_cast<int>(children.size()) < count) children.push_back(c2);
+  }
+  return children;
+}
+
 }  // namespace
 
 void CheckGaOptions(const GaOptions& o) {
@@ -108,19 +126,10 @@ OptResult MinimiseGa(const Objective& cost, const Bounds& bounds,
         o.mutation_scale *
         std::pow(1.0 - static_cast<double>(g - 1) / o.generations,
                  o.mutation_shrink);
-    std::vector<Eigen::VectorXd> next, children;
+    std::vector<Eigen::VectorXd> next;
     for (int e = 0; e < o.elite; ++e) next.push_back(pop[rank[e]]);
-    while (static_cast<int>(next.size() + children.size()) < o.population) {
-      Eigen::VectorXd c1, c2;
-      Breed(pop[Tournament(f, o.tournament, rng)],
-            pop[Tournament(f, o.tournament, rng)], o, rng, c1, c2);
-      Mutate(c1, bounds, o, sigma, rng);
-      Mutate(c2, bounds, o, sigma, rng);
-      children.push_back(c1);
-      if (static_cast<int>(next.size() + children.size()) < o.population) {
-        children.push_back(c2);
-      }
-    }
+    const std::vector<Eigen::VectorXd> children =
+        Children(pop, f, o.population - o.elite, bounds, o, sigma, rng);
     const std::vector<double> fc = EvaluateAll(pool, cost, children, o.seed,
                                                static_cast<std::uint64_t>(g));
     std::vector<double> fn;

@@ -51,51 +51,65 @@ void CheckPsoOptions(const PsoOptions& o) {
           "workers must be >= 1, got " + std::to_string(o.workers));
 }
 
-OptResult MinimisePso(const Objective& cost, const Bounds& bounds,
-                      const PsoOptions& o) {
-  CheckBounds(bounds, "PSO");
-  CheckPsoOptions(o);
-  const int d = bounds.dim();
-  const Eigen::VectorXd span = bounds.upper - bounds.lower;
-  const Eigen::VectorXd v_max = o.v_max_fraction * span;
-  SearchRng rng(o.seed);
-  ThreadPool pool(o.workers);
+namespace {
 
+// Step 1: positions uniform in the box, velocities uniform in
+// [-v_max, v_max].
+Swarm InitialSwarm(const Bounds& b, const Eigen::VectorXd& v_max, int n,
+                   SearchRng& rng) {
   Swarm s;
-  for (int i = 0; i < o.particles; ++i) {
-    Eigen::VectorXd x(d), v(d);
-    for (int j = 0; j < d; ++j) {
-      x[j] = rng.Uniform(bounds.lower[j], bounds.upper[j]);
+  for (int i = 0; i < n; ++i) {
+    Eigen::VectorXd x(b.dim()), v(b.dim());
+    for (int j = 0; j < b.dim(); ++j) {
+      x[j] = rng.Uniform(b.lower[j], b.upper[j]);
       v[j] = rng.Uniform(-v_max[j], v_max[j]);
     }
     s.x.push_back(x);
     s.v.push_back(v);
   }
   s.pbest = s.x;
-  s.pbest_f.assign(o.particles, std::numeric_limits<double>::infinity());
+  s.pbest_f.assign(n, std::numeric_limits<double>::infinity());
   s.gbest = s.x[0];
+  return s;
+}
 
-  OptResult r;
-  std::vector<double> f = EvaluateAll(pool, cost, s.x, o.seed, 0);
-  s.Absorb(f);
-  r.evaluations = o.particles;
-  r.best_per_iteration.push_back(s.gbest_f);
-  r.mean_per_iteration.push_back(MeanFinite(f));
-
-  for (int n = 1; n <= o.iterations && !(s.gbest_f < o.tolerance); ++n) {
-    const double w = o.w_start - (o.w_start - o.w_end) * n / o.iterations;
-    for (int i = 0; i < o.particles; ++i) {
-      for (int j = 0; j < d; ++j) {
-        const double r1 = rng.Uniform(), r2 = rng.Uniform();
-        double v = w * s.v[i][j] + o.c1 * r1 * (s.pbest[i][j] - s.x[i][j]) +
-                   o.c2 * r2 * (s.gbest[j] - s.x[i][j]);
-        v = std::clamp(v, -v_max[j], v_max[j]);
-        s.v[i][j] = v;
-        s.x[i][j] = std::clamp(s.x[i][j] + v, bounds.lower[j], bounds.upper[j]);
-      }
+// Step 4: eqs. (5) and (6) with inertia weight w, clamped.
+void Move(Swarm& s, const Bounds& b, const Eigen::VectorXd& v_max, double w,
+          const PsoOptions& o, SearchRng& rng) {
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    for (int j = 0; j < b.dim(); ++j) {
+      const double r1 = rng.Uniform(), r2 = rng.Uniform();
+      double v = w * s.v[i][j] + o.c1 * r1 * (s.pbest[i][j] - s.x[i][j]) +
+                 o.c2 * r2 * (s.gbest[j] - s.x[i][j]);
+      v = std::clamp(v, -v_max[j], v_max[j]);
+      s.v[i][j] = v;
+      s.x[i][j] = std::clamp(s.x[i][j] + v, b.lower[j], b.upper[j]);
     }
-    f = EvaluateAll(pool, cost, s.x, o.seed, static_cast<std::uint64_t>(n));
-    s.Absorb(f);
+  }
+}
+
+}  // namespace
+
+OptResult MinimisePso(const Objective& cost, const Bounds& bounds,
+                      const PsoOptions& o) {
+  CheckBounds(bounds, "PSO");
+  CheckPsoOptions(o);
+  const Eigen::VectorXd v_max =
+      o.v_max_fraction * (bounds.upper - bounds.lower);
+  SearchRng rng(o.seed);
+  ThreadPool pool(o.workers);
+  Swarm s = InitialSwarm(bounds, v_max, o.particles, rng);
+  OptResult r;
+  // iteration 0 evaluates the initial swarm, n = 1..T_max the updates
+  for (int n = 0; n <= o.iterations; ++n) {
+    if (n > 0) {
+      if (s.gbest_f < o.tolerance) break;  // Step 5
+      Move(s, bounds, v_max,
+           o.w_start - (o.w_start - o.w_end) * n / o.iterations, o, rng);
+    }
+    const std::vector<double> f =
+        EvaluateAll(pool, cost, s.x, o.seed, static_cast<std::uint64_t>(n));
+    s.Absorb(f);  // Steps 2, 3
     r.evaluations += o.particles;
     r.best_per_iteration.push_back(s.gbest_f);
     r.mean_per_iteration.push_back(MeanFinite(f));
