@@ -67,6 +67,24 @@ TEST(TuningTest, PsoOnTheSeedFitnessGoesToTheSmallestQOverR) {
   }
 }
 
+TEST(TuningTest, PsoOnRolloutsFindsTheSeedsWeights) {
+  // The measured response prefers the fastest loop, i.e. the largest Q/R:
+  // in the same box the rollout optimum is the opposite corner Q = 6, R = 1,
+  // the seed's printed weights (K = 0.803).
+  RolloutFitness f;
+  f.duration = 3.0;
+  opt::PsoOptions o;
+  o.particles = 10;
+  o.iterations = 10;
+  o.workers = 2;
+  const opt::Bounds box{Eigen::Vector2d(1, 1), Eigen::Vector2d(6, 6)};
+  const opt::OptResult r = opt::MinimisePso(
+      RolloutObjective(SeedQuadParams{}, FlLqrParams{}, SeedInitialState(), f),
+      box, o);
+  EXPECT_NEAR(r.best_x[0], 6.0, 1e-3);
+  EXPECT_NEAR(r.best_x[1], 1.0, 1e-3);
+}
+
 TEST(TuningTest, RolloutCostIsTheOutputsIntegralWhenInputsAreFree) {
   // rho = 0: sum_i h_i(0)^2 / (2 lambda) (e^-2 lambda 5 ~ 1e-18); the 1 ms
   // hold slows the decay by ~lambda dt / 2 = 0.2 %
