@@ -26,8 +26,7 @@ double Seconds(int workers, double* best_f) {
   o.particles = 16;
   o.iterations = 4;  // 16 x 5 = 80 rollouts
   o.workers = workers;
-  const pg::opt::Bounds box{Eigen::Vector2d(0.1, 0.1),
-                            Eigen::Vector2d(10, 10)};
+  const pg::opt::Bounds box{Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(10, 10)};
   const auto t0 = std::chrono::steady_clock::now();
   *best_f = pg::opt::MinimisePso(cost, box, o).best_f;
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
@@ -53,10 +52,11 @@ int main(int argc, char** argv) {
     const double med = v[v.size() / 2];
     std::sort(rate[1].begin(), rate[1].end());
     const double base = rate[1][rate[1].size() / 2];
-    std::printf("workers %d: %.1f rollouts/s (median of %d, min %.1f max %.1f)"
-                "  speed-up %.3f  best cost %.17g%s\n",
-                w, med, reps, v.front(), v.back(), med / base, result[w],
-                result[w] == result[1] ? " (same bits as 1 worker)" : " DIFFERS");
+    std::printf(
+        "workers %d: %.1f rollouts/s (median of %d, min %.1f max %.1f)"
+        "  speed-up %.3f  best cost %.17g%s\n",
+        w, med, reps, v.front(), v.back(), med / base, result[w],
+        result[w] == result[1] ? " (same bits as 1 worker)" : " DIFFERS");
   }
   return 0;
 }
