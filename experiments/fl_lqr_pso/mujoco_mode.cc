@@ -99,10 +99,10 @@ void CompareWithOde(RunContext& ctx, const Flight& mj,
   Flight o{"ode", "seed ODE (RK4), same coefficients and law", ode};
   std::vector<PlotFigure> figs;
   for (int i = 0; i < 4; ++i) {
-    PlotFigure fig{"MuJoCo vs seed ODE: h" + std::to_string(i + 1),
-                   "t [s]",
-                   "h" + std::to_string(i + 1),
-                   {}};
+    // (appending to a named string avoids a GCC 12 -Wrestrict false alarm)
+    std::string h = "h";
+    h += std::to_string(i + 1);
+    PlotFigure fig{"MuJoCo vs seed ODE: " + h, "t [s]", h, {}};
     for (const Flight* f : {&mj, static_cast<const Flight*>(&o)}) {
       PlotSeries ps{f->label, {}, {}, "lines", f == &mj ? 1 : 2};
       const std::size_t stride =
