@@ -144,7 +144,7 @@ void RunMujocoMode(RunContext& ctx, const Setup& s) {
       ctx, s, "mujoco_fuzzy", "MuJoCo, Mamdani fuzzy",
       std::make_shared<fl_lqr::FuzzyController>(body, s.fuzzy, s.timestep_s),
       false));
-  WriteFlights(ctx, flights, "mujoco_", "comparison_mujoco.md");
+  WriteFlights(ctx, flights, "", "comparison_mujoco.md");
   CompareWithOde(ctx, flights[0],
                  FlyOde(s, body, s.design, flights[0].trajectory.t.back()));
 }

@@ -21,8 +21,8 @@ struct Flight {
 // pso.csv: iteration, inertia weight, best and mean fitness.
 void WritePsoCsv(RunContext& ctx, const opt::OptResult& r,
                  const opt::PsoOptions& o);
-// <prefix><name>.csv per flight, the markdown table `table`,
-// metrics["flights"][name].
+// <prefix><name>.csv per flight (mujoco flights are named mujoco_*), the
+// markdown table `table`, metrics["flights"][name].
 void WriteFlights(RunContext& ctx, const std::vector<Flight>& flights,
                   const std::string& prefix = "seed_",
                   const std::string& table = "comparison.md");
