@@ -87,8 +87,8 @@ ParamBinding<Setup> SetupParams() {
   b.Bind("compare.epsilon_sweep", &Setup::epsilon_sweep, "",
          "epsilons of the disturbance-attenuation sweep");
   b.Include(&Setup::fuzzy, FuzzyParams());
-  b.Bind("plant.timestep_s", &Setup::timestep_s, "s", {1e-5, 0.05},
-         "RK4 step, also the control period");
+  b.Bind("plant.timestep_s", &Setup::timestep_s, "s", {1e-5, 0.01},
+         "RK4 step, also the control period (the high-gain loop runs at 10/s)");
   b.Bind("plant.disturbance_amplitude", &Setup::disturbance_amplitude, "",
          {0.0, 100.0}, "amplitude of theta_1 = theta_2 = a sin t");
   b.Include(&Setup::pso, PsoParams());
