@@ -34,10 +34,11 @@ TrackingMetrics ComputeTrackingMetrics(const Trajectory& tr, double band) {
   return m;
 }
 
-TwoStateRun SimulateSeedTwoState(double rate_sign, double duration, double dt) {
+TwoStateRun SimulateSeedTwoState(double rate_sign, double duration, double dt,
+                                 double eps) {
   auto f = [&](double t, const Eigen::Vector2d& x, double* u_out) {
-    const double u = rate_sign * (100.0 / 9) * (x[1] - std::cos(t)) -
-                     (10000.0 / 81) * (x[0] - std::sin(t)) - std::sin(t);
+    const double u = rate_sign / eps * (x[1] - std::cos(t)) -
+                     (x[0] - std::sin(t)) / (eps * eps) - std::sin(t);
     if (u_out) *u_out = u;
     const double w = 0.1 * std::sin(t);
     return Eigen::Vector2d(x[1] + w, u + x[1] * x[1] * x[1] * w);

@@ -27,13 +27,14 @@ TrackingMetrics ComputeTrackingMetrics(const Trajectory& tr,
 // 0.1 sin t, tracking y_d = sin t with
 //   u = s (100/9)(x2 - cos t) - (10000/81)(x1 - sin t) - sin t,
 // printed with s = +1, which is unstable (characteristic s^2 - 11.1 s +
-// 123.5); s = -1 gives s^2 + (1/eps) s + 1/eps^2 with eps = 0.09.
+// 123.5); s = -1 gives s^2 + (1/eps) s + 1/eps^2 with eps = 0.09. Other
+// eps: u = s (1/eps)(x2 - cos t) - (1/eps^2)(x1 - sin t) - sin t.
 struct TwoStateRun {
   std::vector<double> t, x1, x2, u;
   bool finite = true;
 };
 TwoStateRun SimulateSeedTwoState(double rate_sign, double duration,
-                                 double dt = 1e-3);
+                                 double dt = 1e-3, double eps = 0.09);
 
 }  // namespace pg::fl_lqr
 

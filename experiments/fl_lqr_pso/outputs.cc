@@ -183,7 +183,19 @@ void WriteTwoStateExample(RunContext& ctx) {
   log.Close();
   SavePlot({"Seed eq. (203) under (205) (Fig. 28)", "t [s]", "y", {y, yd}},
            ctx.folder.Path("plots/two_state.png"));
-  ctx.metrics["two_state"] = {{"max_tracking_error_after_5_s", worst},
+  // the eps-scaled law at smaller eps: the error falls as ~0.1 eps
+  nlohmann::json sweep = nlohmann::json::array();
+  for (double eps : {0.09, 0.03, 0.01}) {
+    const fl_lqr::TwoStateRun r =
+        fl_lqr::SimulateSeedTwoState(-1.0, 20.0, 1e-3, eps);
+    double e = 0.0;
+    for (std::size_t n = 0; n < r.t.size(); ++n) {
+      if (r.t[n] > 5) e = std::max(e, std::abs(r.x1[n] - std::sin(r.t[n])));
+    }
+    sweep.push_back({{"epsilon", eps}, {"max_tracking_error_after_5_s", e}});
+  }
+  ctx.metrics["two_state"] = {{"epsilon_sweep", sweep},
+                              {"max_tracking_error_after_5_s", worst},
                               {"printed_sign_diverges", !printed.finite},
                               {"printed_sign_diverged_at_s", printed.t.back()}};
 }

@@ -51,6 +51,23 @@ TEST(ComparisonTest, SeedTwoStateExampleOnlyTracksWithTheStableSign) {
   EXPECT_GT(worst, 0.005);  // the disturbance is felt: not decoupled
 }
 
+TEST(ComparisonTest, TwoStateExampleDecouplesAsEpsilonShrinks) {
+  // [51]'s structural criterion fails for (203), yet the eps-scaled law
+  // attenuates: the dominant forcing (1/eps) w1 = (0.1/eps) sin t meets the
+  // gain ~eps^2 at omega = 1, so |y - sin t| ~ 0.1 eps (1 + O(eps)).
+  for (double eps : {0.09, 0.03, 0.01}) {
+    const TwoStateRun r = SimulateSeedTwoState(-1.0, 20.0, 1e-3, eps);
+    ASSERT_TRUE(r.finite);
+    double worst = 0.0;
+    for (std::size_t n = 0; n < r.t.size(); ++n) {
+      if (r.t[n] > 5.0) {
+        worst = std::max(worst, std::abs(r.x1[n] - std::sin(r.t[n])));
+      }
+    }
+    EXPECT_NEAR(worst / (0.1 * eps), 1.0, 0.15) << eps;
+  }
+}
+
 TEST(TuningTest, PsoOnTheSeedFitnessGoesToTheSmallestQOverR) {
   // 1/N grows with Q/R, so in the box [1, 6]^2 the optimum is the corner
   // Q = 1, R = 6 where N = 1.99884, the seed's printed N.
