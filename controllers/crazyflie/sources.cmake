@@ -19,5 +19,6 @@ list(APPEND PG_CONTROLLER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/radio_link.cc
   ${CMAKE_CURRENT_LIST_DIR}/rotors.cc
   ${CMAKE_CURRENT_LIST_DIR}/swarm_builder.cc
+  ${CMAKE_CURRENT_LIST_DIR}/telemetry.cc
   ${CMAKE_CURRENT_LIST_DIR}/test_stand.cc
   ${CMAKE_CURRENT_LIST_DIR}/thrust_map.cc)

@@ -149,4 +149,19 @@ bool InsideConvexHull(const Point2& x, const std::vector<Point2>& hull_points,
   return true;
 }
 
+double DistanceOutside(const Point2& x,
+                       const std::vector<Point2>& hull_points) {
+  const std::vector<int> order = RaySweepOrder(hull_points);
+  const size_t n = order.size();
+  double depth = 0;
+  for (size_t k = 0; k < n; ++k) {
+    const Point2& a = hull_points[order[k]];
+    const Point2& b = hull_points[order[(k + 1) % n]];
+    const double len = (b - a).norm();
+    if (len == 0) continue;
+    depth = std::max(depth, -Cross(a, b, x) / len);
+  }
+  return depth;
+}
+
 }  // namespace pg::formation

@@ -66,6 +66,10 @@ std::vector<Triangle> SplitWithTwoPoints(const Triangle& t, int p, int q,
 // (in any order, but in convex position, as the leaders are), within tol_m.
 bool InsideConvexHull(const Point2& x, const std::vector<Point2>& hull_points,
                       double tol_m = 1e-9);
+// How far x lies outside that polygon [m]: the largest distance beyond an
+// edge's line (0 inside; the distance itself where the nearest point is on
+// an edge, a lower bound near a vertex).
+double DistanceOutside(const Point2& x, const std::vector<Point2>& hull_points);
 
 }  // namespace pg::formation
 

@@ -145,7 +145,7 @@ Formation Sphere(int n, double size_m, int links) {
 Formation MakeFormation(const std::string& name, int n, double size_m,
                         const char* key) {
   auto fixed = [&](int count, Formation f) {
-    if (n != count) {
+    if (n > 0 && n != count) {
       throw Error(std::string(key) + " = \"" + name + "\" has " +
                   std::to_string(count) + " agents, but " + std::to_string(n) +
                   " were asked for");

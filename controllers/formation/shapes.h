@@ -40,7 +40,8 @@ Formation Cube(double size_m);
 Formation Sphere(int n, double size_m, int links = 3);
 
 // By name: pair, triangle, square_cycle, square, tetrahedron, octahedron,
-// cube_edges, cube, sphere (n agents). Throws pg::Error naming the key and
+// cube_edges, cube, sphere (n agents; the others have their own count, and
+// n <= 0 takes it). Throws pg::Error naming the key and
 // the value for an unknown name or a count that does not fit the shape.
 Formation MakeFormation(const std::string& name, int n, double size_m,
                         const char* key = "formation.shape");

@@ -1,0 +1,312 @@
+#include "experiments/formation/scenario.h"
+
+#include <cmath>
+#include <functional>
+
+#include "controllers/crazyflie/crazyflie_mjcf.h"
+#include "controllers/crazyflie/param_blocks.h"
+#include "controllers/formation/bearing.h"
+#include "src/io/provenance.h"
+#include "src/sim/error.h"
+#include "src/sim/random.h"
+
+namespace pg::formation_exp {
+namespace {
+
+using formation::Point2;
+
+// the leaders' polygon: a squashed regular polygon (a regular triangle's
+// two Gauss-Lucas roots coincide, so the ellipse keeps them apart)
+std::vector<Point2> LeaderPolygon(int n, double radius) {
+  std::vector<Point2> p;
+  for (int k = 0; k < n; ++k) {
+    const double a = 0.3 + 2 * M_PI * k / n;
+    p.push_back({radius * std::cos(a), 0.7 * radius * std::sin(a)});
+  }
+  return p;
+}
+
+ParamBinding<formation::LeaderMotion> MotionBinding() {
+  using M = formation::LeaderMotion;
+  ParamBinding<M> b;
+  b.Bind("containment.turn_rate_rad_s", &M::turn_rate_rad_s, "rad/s",
+         {-1.0, 1.0}, "leaders' polygon rotation");
+  b.Bind("containment.breathe_fraction", &M::breathe_fraction, "", {0.0, 0.5},
+         "leaders' polygon scale 1 + f sin(w t)");
+  b.Bind("containment.breathe_rate_rad_s", &M::breathe_rate_rad_s, "rad/s",
+         {0.0, 2.0}, "w of the breathing");
+  b.Bind("containment.drift_m_s", &M::drift_m_s, "m/s",
+         "leaders' polygon drift velocity (x, y)");
+  return b;
+}
+
+ParamBinding<formation::FormationSchedule> ScheduleBinding() {
+  using S = formation::FormationSchedule;
+  ParamBinding<S> b;
+  b.Bind("schedule.height_m", &S::height_m, "m", {0.3, 3.0},
+         "take-off height (planar formations fly at it)");
+  b.Bind("schedule.takeoff_s", &S::takeoff_s, "s", {0.5, 10.0},
+         "take-off duration");
+  b.Bind("schedule.move_s", &S::move_s, "s", {0.5, 20.0},
+         "move to the start positions");
+  b.Bind("schedule.settle_s", &S::settle_s, "s", {0.0, 10.0},
+         "hover before the law starts");
+  b.Bind("schedule.land_s", &S::land_s, "s", {0.5, 10.0}, "landing duration");
+  return b;
+}
+
+ParamBinding<cf::TelemetryConfig> TelemetryBinding() {
+  using T = cf::TelemetryConfig;
+  ParamBinding<T> b;
+  b.Bind("telemetry.period_s", &T::period_s, "s", {0.001, 0.5},
+         "log period of each drone's estimate to the host");
+  b.Bind("telemetry.latency_s", &T::latency_s, "s", {0.0, 1.0},
+         "downlink latency (fixed part)");
+  b.Bind("telemetry.jitter_s", &T::jitter_s, "s", {0.0, 1.0},
+         "downlink latency, uniform extra");
+  b.Bind("telemetry.loss", &T::loss, "", {0.0, 0.99},
+         "probability a log report is lost");
+  return b;
+}
+
+ParamBinding<cf::RadioConfig> RadioBinding() {
+  using R = cf::RadioConfig;
+  ParamBinding<R> b;
+  b.Bind("radio.latency_s", &R::latency_s, "s", {0.0, 1.0},
+         "uplink (commands) latency, fixed part");
+  b.Bind("radio.jitter_s", &R::jitter_s, "s", {0.0, 1.0},
+         "uplink latency, uniform extra");
+  b.Bind("radio.loss", &R::loss, "", {0.0, 0.99},
+         "probability a command packet is lost");
+  return b;
+}
+
+}  // namespace
+
+ParamBinding<Config> ConfigBinding() {
+  using C = Config;
+  ParamBinding<C> b;
+  b.Bind("formation.mode", &C::mode, {"bearing", "containment"},
+         "bearing: law (3.6) on a rigid graph; containment: Gauss-Lucas");
+  b.Bind("formation.shape", &C::shape,
+         {"pair", "triangle", "square", "square_cycle", "tetrahedron",
+          "octahedron", "cube", "cube_edges", "sphere"},
+         "target formation (bearing mode)");
+  b.Bind("formation.agents", &C::agents, "", {2, 64},
+         "drones of the sphere formation (other shapes fix their count)");
+  b.Bind("formation.size_m", &C::size_m, "m", {0.2, 5.0},
+         "target size: farthest agent from the centroid");
+  b.Bind("formation.gain_m_s", &C::gain_m_s, "m/s", {0.01, 1.0},
+         "speed per unit of law (3.6): |v_i| <= gain |N_i|");
+  b.Bind("formation.start_spread_m", &C::start_spread_m, "m", {0.2, 5.0},
+         "random start positions within +-spread of the origin");
+  b.Bind("formation.start", &C::start, {"random", "perturbed"},
+         "random: uniform in +-spread; perturbed: the target scaled to the "
+         "spread plus noise");
+  b.Bind("formation.start_noise_m", &C::start_noise_m, "m", {0.0, 1.0},
+         "perturbed starts: uniform noise per axis");
+  b.Bind("formation.allow_nonrigid", &C::allow_nonrigid,
+         "fly a graph that is not bearing rigid (Fig. 3.1's ambiguity)");
+  b.Bind("containment.leaders", &C::leaders, "", {3, 12}, "leader drones");
+  b.Bind("containment.followers", &C::followers, "", {1, 60},
+         "follower drones");
+  b.Bind("containment.levels", &C::levels, "", {1, 3},
+         "placement levels (level k+1 splits each full triangle in 5)");
+  b.Bind("containment.leader_radius_m", &C::leader_radius_m, "m", {0.3, 5.0},
+         "leaders' polygon radius (x; y is 0.7 of it)");
+  b.Bind("containment.root_choice", &C::root_choice, {"seed", "continuous"},
+         "seed: root nearer the follower; continuous: nearer the last "
+         "set-point");
+  b.Include(&C::motion, MotionBinding());
+  b.Include(&C::schedule, ScheduleBinding());
+  b.Include(&C::telemetry, TelemetryBinding());
+  b.Include(&C::radio, RadioBinding());
+  b.Include(&C::positioning, cf::PositioningParamBlock());
+  b.Include(&C::sim, SimParamBlock().Only({"sim.timestep_s"}));
+  b.Include(&C::log, LogParamBlock());
+  return b;
+}
+
+void Declare(ParamSet& p) {
+  ConfigBinding().Declare(p);
+  VideoParamBlock().Declare(p, VideoParams{true, 1280, 480});
+  DebugParamBlock().Declare(p);
+}
+
+namespace {
+
+// The formation a bearing run flies (throws naming the key).
+formation::Formation TargetFormation(const Config& c) {
+  formation::Formation f = formation::MakeFormation(
+      c.shape, c.shape == "sphere" ? c.agents : 0, c.size_m);
+  if (!c.allow_nonrigid) {
+    formation::RequireBearingRigid(f.graph, f.target, f.dimension,
+                                   "formation.shape");
+  }
+  return f;
+}
+
+}  // namespace
+
+void Validate(const ParamSet& p) {
+  const Config c = ConfigBinding().Read(p);
+  formation::FormationSchedule s = c.schedule;
+  s.law_s = 0;
+  const double law_s = p.GetDouble("run.duration_s") - s.Overhead();
+  if (law_s < 1.0) {
+    throw Error(
+        "run.duration_s: " + FormatReadable(p.GetDouble("run.duration_s")) +
+        " s leaves " + FormatReadable(law_s) +
+        " s for the law after take-off, moves, settling and landing (" +
+        FormatReadable(s.Overhead()) + " s); needs at least 1 s");
+  }
+  const double ticks = 0.001 / c.sim.timestep_s;
+  if (std::abs(ticks - std::round(ticks)) > 1e-9) {
+    throw Error("sim.timestep_s: " + FormatReadable(c.sim.timestep_s) +
+                " s does not divide the firmware's 1 ms tick");
+  }
+  if (c.mode == "bearing") {
+    TargetFormation(c);
+  } else {
+    const int cap = formation::ContainmentCapacity(c.leaders, c.levels);
+    const int below = formation::ContainmentCapacity(c.leaders, c.levels - 1);
+    if (c.followers > cap || (c.levels > 1 && c.followers <= below)) {
+      throw Error("containment.followers: " + std::to_string(c.followers) +
+                  " followers do not fit containment.levels = " +
+                  std::to_string(c.levels) + " over " +
+                  std::to_string(c.leaders) + " leaders (" +
+                  std::to_string(below + 1) + ".." + std::to_string(cap) + ")");
+    }
+  }
+}
+
+namespace {
+
+// n start positions drawn by `draw(k, rng)` from the "starts" stream of the
+// seed, each redrawn until it is 0.3 m from the earlier ones and 0.2 m
+// from them in the horizontal (the drones take off from below their starts
+// and land there: 0.2 m clears two 0.13 m rotor spans).
+std::vector<std::array<double, 3>> Starts(
+    int n, std::uint64_t seed, const char* key,
+    const std::function<std::array<double, 3>(int, Rng&)>& draw) {
+  Rng rng(StreamSeed(seed, "starts"));
+  std::vector<std::array<double, 3>> p;
+  for (int tries = 0; static_cast<int>(p.size()) < n; ++tries) {
+    if (tries > 100000) {
+      throw Error(std::string(key) + ": no start positions 0.3 m apart for " +
+                  std::to_string(n) + " drones; enlarge it");
+    }
+    const std::array<double, 3> q = draw(static_cast<int>(p.size()), rng);
+    bool apart = true;
+    for (const auto& o : p) {
+      apart &= std::hypot(q[0] - o[0], q[1] - o[1], q[2] - o[2]) >= 0.3 &&
+               std::hypot(q[0] - o[0], q[1] - o[1]) >= 0.2;
+    }
+    if (apart) p.push_back(q);
+  }
+  return p;
+}
+
+}  // namespace
+
+std::vector<std::array<double, 3>> Flight::BearingStarts(std::uint64_t seed) {
+  const bool planar = formation_->dimension == 2;
+  const double h = cfg_.schedule.height_m, spread = cfg_.start_spread_m;
+  const double noise = cfg_.start_noise_m, scale = spread / cfg_.size_m;
+  const formation::Positions& target = formation_->target;
+  const bool random = cfg_.start == "random";
+  return Starts(formation_->graph.agents(), seed, "formation.start_spread_m",
+                [&](int k, Rng& rng) -> std::array<double, 3> {
+                  if (random) {
+                    const double z = rng.Uniform(-0.5, 0.5) * spread;
+                    return {rng.Uniform(-spread, spread),
+                            rng.Uniform(-spread, spread),
+                            planar ? h : std::max(0.3, h + z)};
+                  }
+                  const Eigen::Vector3d& t = target[k];
+                  const double z = scale * t.z() + rng.Uniform(-noise, noise);
+                  return {scale * t.x() + rng.Uniform(-noise, noise),
+                          scale * t.y() + rng.Uniform(-noise, noise),
+                          planar ? h : std::max(0.3, h + z)};
+                });
+}
+
+std::vector<std::array<double, 3>> Flight::ContainmentStarts(
+    std::uint64_t seed) {
+  const double h = cfg_.schedule.height_m;
+  std::vector<std::array<double, 3>> p;
+  for (const Point2& q : LeaderPolygon(cfg_.leaders, cfg_.leader_radius_m))
+    p.push_back({q.x(), q.y(), h});
+  // followers outside the polygon (as in the seed), beyond the middle of an
+  // edge (edge k mod N, 0.6 m out, 0.35 m further per round), so that they
+  // fly in between two leaders; the seed jitters each along its edge
+  const std::vector<Point2> poly =
+      LeaderPolygon(cfg_.leaders, cfg_.leader_radius_m);
+  Rng rng(StreamSeed(seed, "starts"));
+  for (int k = 0; k < cfg_.followers; ++k) {
+    const int e = k % cfg_.leaders, round = k / cfg_.leaders;
+    const Point2 a = poly[e], b = poly[(e + 1) % cfg_.leaders];
+    const Point2 along = (b - a).normalized();
+    const Point2 out(along.y(), -along.x());  // counter-clockwise polygon
+    const Point2 q = 0.5 * (a + b) + (0.6 + 0.35 * round) * out +
+                     rng.Uniform(-0.15, 0.15) * (b - a).norm() * along;
+    p.push_back({q.x(), q.y(), h});
+  }
+  return p;
+}
+
+Flight::Flight(const Config& cfg, double duration_s, std::uint64_t seed,
+               bool visuals)
+    : cfg_(cfg) {
+  cfg_.schedule.law_s = 0;
+  cfg_.schedule.law_s = duration_s - cfg_.schedule.Overhead();
+  std::vector<std::array<double, 3>> starts;
+  std::shared_ptr<formation::AgentLaw> law;
+  if (cfg_.mode == "bearing") {
+    formation_ = std::make_unique<formation::Formation>(TargetFormation(cfg_));
+    starts = BearingStarts(seed);
+    formation::BearingAgentConfig bc;
+    bc.gain_m_s = cfg_.gain_m_s;
+    bc.planar = formation_->dimension == 2;
+    bc.height_m = cfg_.schedule.height_m;
+    bearing_ = std::make_shared<formation::BearingAgents>(
+        formation_->graph,
+        formation::TargetBearings(formation_->graph, formation_->target), bc);
+    law = bearing_;
+  } else {
+    starts = ContainmentStarts(seed);
+    std::vector<Point2> leaders, followers;
+    for (int i = 0; i < static_cast<int>(starts.size()); ++i) {
+      (i < cfg_.leaders ? leaders : followers)
+          .push_back({starts[i][0], starts[i][1]});
+    }
+    containment_ = std::make_shared<formation::ContainmentAgents>(
+        leaders, formation::PlanContainment(leaders, followers, cfg_.levels),
+        cfg_.root_choice == "seed" ? formation::RootChoice::kNearestToSelf
+                                   : formation::RootChoice::kContinuous,
+        cfg_.motion, cfg_.schedule.height_m);
+    law = containment_;
+  }
+  cf::SwarmSpec spec;
+  spec.name = "formation";
+  spec.plant = cf::PlantKind::kLean;
+  spec.model.timestep = cfg_.sim.timestep_s;
+  spec.model.visuals = visuals;
+  for (size_t i = 0; i < starts.size(); ++i) {
+    cf::DroneSpec d;
+    d.pos = {starts[i][0], starts[i][1], cf::kRestHeight};
+    d.led_rgba = cf::LedColour(static_cast<int>(i));
+    spec.model.drones.push_back(d);
+  }
+  spec.firmware.period_s = cfg_.sim.timestep_s;
+  spec.firmware.positioning = cfg_.positioning;
+  spec.firmware.radio = cfg_.radio;
+  spec.seed = seed;
+  swarm_ = std::make_unique<cf::Swarm>(spec);
+  host_ = std::make_shared<formation::FormationHost>(
+      cfg_.schedule, starts, swarm_->firmwares(), law, cfg_.telemetry, seed);
+  swarm_->sim().AddController(host_);
+  swarm_->Start();
+}
+
+}  // namespace pg::formation_exp
