@@ -1,4 +1,5 @@
 list(APPEND PG_CONTROLLER_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/accel_agents.cc
   ${CMAKE_CURRENT_LIST_DIR}/agents.cc
   ${CMAKE_CURRENT_LIST_DIR}/bearing.cc
   ${CMAKE_CURRENT_LIST_DIR}/bearing_law.cc

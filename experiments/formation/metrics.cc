@@ -33,16 +33,74 @@ formation::Positions FormationMetrics::Truth() const {
   return p;
 }
 
+double FormationMetrics::AccelBearingDeg(const formation::Positions& p) const {
+  const formation::AccelAgents& a = *flight_.accel();
+  double worst = 0;
+  for (const formation::Edge& e : a.graph().edges()) {
+    const Eigen::Vector2d g = (p[e.j] - p[e.i]).head<2>().normalized();
+    const Eigen::Vector2d gs = (a.target()[e.j] - a.target()[e.i]).normalized();
+    worst = std::max(worst, std::acos(std::clamp(g.dot(gs), -1.0, 1.0)));
+  }
+  return worst * 180.0 / M_PI;
+}
+
+void FormationMetrics::ObserveAccel(double t, const formation::Positions& p,
+                                    double angle) {
+  const formation::AccelAgents& a = *flight_.accel();
+  last_angle_ = angle;
+  if (angle < kConvergedDeg && std::isnan(converged_at_)) converged_at_ = t;
+  if (angle >= kConvergedDeg) converged_at_ = NAN;
+  d21_ = (p[0] - p[1]).head<2>().norm();
+  const int n = flight_.n();
+  std::vector<Eigen::Vector2d> v(n);
+  for (int i = 0; i < n; ++i) {
+    const auto q = flight_.swarm().Velocity(i);
+    v[i] = {q[0], q[1]};
+  }
+  speed_error_ = 0;
+  for (int i = 1; i < n; ++i)
+    speed_error_ = std::max(speed_error_, (v[i] - v[0]).norm());
+  if (!last_v_.empty() && t > last_t_) {
+    // achieved acceleration: the true velocity's change over the log period
+    for (int i = 1; i < n; ++i) {
+      const Eigen::Vector2d achieved = (v[i] - last_v_[i]) / (t - last_t_);
+      accel_sq_ += (achieved - a.command(i)).squaredNorm();
+      accel_cmd_sq_ += a.command(i).squaredNorm();
+      ++accel_n_;
+    }
+  }
+  last_v_ = v;
+  last_t_ = t;
+}
+
+void FormationMetrics::PutAccel(nlohmann::json& m) const {
+  auto num = [](double x) -> nlohmann::json {
+    return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+  };
+  const formation::AccelAgents& a = *flight_.accel();
+  const double side = (a.target()[0] - a.target()[1]).norm();
+  m["final_max_bearing_error_deg"] = num(last_angle_);
+  m["converged"] = !std::isnan(converged_at_);
+  m["converged_at_s"] = num(converged_at_);
+  m["final_d21_m"] = num(d21_);
+  m["final_d21_error_m"] = num(d21_ - side);
+  m["final_speed_error_m_s"] = num(speed_error_);
+  m["accel_tracking_rmse_m_s2"] =
+      num(accel_n_ ? std::sqrt(accel_sq_ / accel_n_) : NAN);
+  m["accel_command_rms_m_s2"] =
+      num(accel_n_ ? std::sqrt(accel_cmd_sq_ / accel_n_) : NAN);
+}
+
 std::vector<std::string> FormationMetrics::Columns() const {
   std::vector<std::string> c = {"t_s"};
   for (int i = 0; i < flight_.n(); ++i) {
     const std::string d = "cf" + std::to_string(i) + "_";
     for (const char* s : {"x_m", "y_m", "z_m"}) c.push_back(d + s);
   }
-  c.insert(
-      c.end(),
-      {flight_.bearing() ? "max_bearing_error_deg" : "followers_outside_hull",
-       "centroid_drift_m", "scale_ratio", "min_separation_m", "law_active"});
+  c.insert(c.end(), {flight_.containment() ? "followers_outside_hull"
+                                           : "max_bearing_error_deg",
+                     "centroid_drift_m", "scale_ratio", "min_separation_m",
+                     "law_active"});
   return c;
 }
 
@@ -152,8 +210,9 @@ void FormationMetrics::Row(double t, std::vector<double>& row) {
       law_seen_ ? (formation::Centroid(p) - centroid0_).norm() : NAN;
   const double ratio = law_seen_ ? formation::Scale(p) / scale0_ : NAN;
   const double sep = MinSeparation(p);
-  const double error =
-      flight_.bearing() ? BearingAngleDeg(p) : FollowersOutside(p);
+  const double error = flight_.bearing()       ? BearingAngleDeg(p)
+                       : flight_.containment() ? FollowersOutside(p)
+                                               : AccelBearingDeg(p);
   if (law) {
     ++law_samples_;
     centroid_drift_ = drift;
@@ -161,8 +220,10 @@ void FormationMetrics::Row(double t, std::vector<double>& row) {
     min_sep_ = std::min(min_sep_, sep);
     if (flight_.bearing()) {
       ObserveBearing(t, p, error);
-    } else {
+    } else if (flight_.containment()) {
       ObserveContainment(t, p, static_cast<int>(error));
+    } else {
+      ObserveAccel(t, p, error);
     }
   }
   row.insert(row.end(), {error, drift, ratio, sep, law ? 1.0 : 0.0});
@@ -195,6 +256,8 @@ void FormationMetrics::Put(nlohmann::json& m) const {
     m["final_shape_error_m"] = num(final_shape_error_);
     m["max_speed_over_bound"] = speed_ratio_;
     if (f.graph.agents() == 4) m["final_aspect_ratio"] = num(aspect_);
+  } else if (flight_.accel()) {
+    PutAccel(m);
   } else {
     const auto* c = flight_.containment();
     m["leaders"] = c->leaders();

@@ -38,6 +38,9 @@ class FormationMetrics {
   void ObserveBearing(double t, const formation::Positions& p,
                       double angle_deg);
   void ObserveContainment(double t, const formation::Positions& p, int outside);
+  double AccelBearingDeg(const formation::Positions& p) const;
+  void ObserveAccel(double t, const formation::Positions& p, double angle);
+  void PutAccel(nlohmann::json& m) const;
 
   const Flight& flight_;
   std::vector<BoundedTrace> paths_;
@@ -51,6 +54,11 @@ class FormationMetrics {
   long after_entry_ = 0, inside_after_entry_ = 0;
   double first_inside_ = NAN, track_sq_ = 0;
   long track_n_ = 0;
+  // accel mode: truth velocities at the last sample, tracking sums
+  std::vector<Eigen::Vector2d> last_v_;
+  double last_t_ = NAN, accel_sq_ = 0, accel_cmd_sq_ = 0, d21_ = NAN;
+  double speed_error_ = NAN;
+  long accel_n_ = 0;
   int collisions_ = 0, law_collisions_ = 0, entered_collisions_ = 0;
   double depth_outside_ = 0, max_depth_after_entry_ = 0;
 };

@@ -6,6 +6,7 @@
 #include "controllers/crazyflie/crazyflie_mjcf.h"
 #include "controllers/crazyflie/param_blocks.h"
 #include "controllers/formation/bearing.h"
+#include "controllers/formation/henneberg.h"
 #include "src/io/provenance.h"
 #include "src/sim/error.h"
 #include "src/sim/random.h"
@@ -37,6 +38,41 @@ ParamBinding<formation::LeaderMotion> MotionBinding() {
          {0.0, 2.0}, "w of the breathing");
   b.Bind("containment.drift_m_s", &M::drift_m_s, "m/s",
          "leaders' polygon drift velocity (x, y)");
+  return b;
+}
+
+ParamBinding<formation::DoubleIntegratorGains> GainsBinding() {
+  using G = formation::DoubleIntegratorGains;
+  ParamBinding<G> b;
+  b.Bind("accel.kp_m_s2", &G::kp_m_s2, "m/s^2", {0.0, 20.0},
+         "k_p of law (5.6)");
+  b.Bind("accel.kv_m_s", &G::kv_m_s, "m/s", {0.0, 20.0}, "k_v of law (5.6)");
+  return b;
+}
+
+ParamBinding<formation::AccelAgentConfig> AccelBinding() {
+  using A = formation::AccelAgentConfig;
+  ParamBinding<A> b;
+  b.Include(&A::gains, GainsBinding());
+  b.Bind("accel.disk_m", &A::disk_m, "m", {0.0, 1.0},
+         "radius of the leader's virtual disk (0: none)");
+  b.BindVector(
+      "accel.leader_velocity_m_s", "m/s",
+      "the leader's constant velocity (x, y)",
+      [](const A& a) {
+        return std::vector<double>{a.leader_velocity.x(),
+                                   a.leader_velocity.y()};
+      },
+      [](A& a, const std::vector<double>& v) {
+        if (v.size() != 2) {
+          throw Error("accel.leader_velocity_m_s: needs 2 numbers (x, y)");
+        }
+        a.leader_velocity = {v[0], v[1]};
+      });
+  b.Bind("accel.velocity_lead_s", &A::velocity_lead_s, "s", {0.01, 2.0},
+         "velocity controller: v_ref = v + lead * u");
+  b.Bind("accel.max_m_s2", &A::max_accel_m_s2, "m/s^2", {0.1, 9.0},
+         "commanded accelerations are clipped to this norm");
   return b;
 }
 
@@ -86,8 +122,16 @@ ParamBinding<cf::RadioConfig> RadioBinding() {
 ParamBinding<Config> ConfigBinding() {
   using C = Config;
   ParamBinding<C> b;
-  b.Bind("formation.mode", &C::mode, {"bearing", "containment"},
-         "bearing: law (3.6) on a rigid graph; containment: Gauss-Lucas");
+  b.Bind("formation.mode", &C::mode, {"bearing", "containment", "accel"},
+         "bearing: law (3.6) on a rigid graph; containment: Gauss-Lucas; "
+         "accel: law (5.6) on the seed's square through an acceleration "
+         "controller");
+  b.Bind("accel.controller", &C::accel_controller, {"tilt", "velocity"},
+         "tilt: the seed's approach 1 (open loop); velocity: the command "
+         "integrated into a velocity set-point");
+  b.Bind("accel.side_m", &C::accel_side_m, "m", {0.3, 3.0},
+         "side of the seed's square (d_21)");
+  b.Include(&C::accel, AccelBinding());
   b.Bind("formation.shape", &C::shape,
          {"pair", "triangle", "square", "square_cycle", "tetrahedron",
           "octahedron", "cube", "cube_edges", "sphere"},
@@ -167,6 +211,12 @@ void Validate(const ParamSet& p) {
   }
   if (c.mode == "bearing") {
     TargetFormation(c);
+  } else if (c.mode == "accel") {
+    if (c.accel.disk_m >= c.accel_side_m) {
+      throw Error("accel.disk_m: the disk (" + FormatReadable(c.accel.disk_m) +
+                  " m) must be smaller than accel.side_m (" +
+                  FormatReadable(c.accel_side_m) + " m)");
+    }
   } else {
     const int cap = formation::ContainmentCapacity(c.leaders, c.levels);
     const int below = formation::ContainmentCapacity(c.leaders, c.levels - 1);
@@ -255,6 +305,22 @@ std::vector<std::array<double, 3>> Flight::ContainmentStarts(
   return p;
 }
 
+// The seed's square (Fig. 5.1, 0-indexed): leader 0, first follower 1 at
+// g*_10 = [1, 0] (d_21 = side), 2 and 3 above them.
+std::vector<formation::Vec2> SeedSquare(double side) {
+  return {{side, 0}, {0, 0}, {0, side}, {side, side}};
+}
+
+std::vector<std::array<double, 3>> Flight::AccelStarts(std::uint64_t seed) {
+  const std::vector<formation::Vec2> square = SeedSquare(cfg_.accel_side_m);
+  const double noise = cfg_.start_noise_m, h = cfg_.schedule.height_m;
+  return Starts(4, seed, "formation.start_noise_m",
+                [&](int k, Rng& rng) -> std::array<double, 3> {
+                  return {square[k].x() + rng.Uniform(-noise, noise),
+                          square[k].y() + rng.Uniform(-noise, noise), h};
+                });
+}
+
 Flight::Flight(const Config& cfg, double duration_s, std::uint64_t seed,
                bool visuals)
     : cfg_(cfg) {
@@ -273,6 +339,17 @@ Flight::Flight(const Config& cfg, double duration_s, std::uint64_t seed,
         formation_->graph,
         formation::TargetBearings(formation_->graph, formation_->target), bc);
     law = bearing_;
+  } else if (cfg_.mode == "accel") {
+    starts = AccelStarts(seed);
+    formation::AccelAgentConfig ac = cfg_.accel;
+    ac.controller = cfg_.accel_controller == "tilt"
+                        ? formation::AccelerationController::kTilt
+                        : formation::AccelerationController::kVelocity;
+    ac.height_m = cfg_.schedule.height_m;
+    accel_ = std::make_shared<formation::AccelAgents>(
+        formation::HennebergGraph(formation::SeedSquareSteps()),
+        SeedSquare(cfg_.accel_side_m), ac);
+    law = accel_;
   } else {
     starts = ContainmentStarts(seed);
     std::vector<Point2> leaders, followers;

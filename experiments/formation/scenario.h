@@ -13,6 +13,7 @@
 #include "controllers/crazyflie/radio_link.h"
 #include "controllers/crazyflie/swarm_builder.h"
 #include "controllers/crazyflie/telemetry.h"
+#include "controllers/formation/accel_agents.h"
 #include "controllers/formation/agents.h"
 #include "controllers/formation/shapes.h"
 #include "src/io/param_binding.h"
@@ -21,7 +22,7 @@
 namespace pg::formation_exp {
 
 struct Config {
-  std::string mode = "bearing";  // bearing | containment
+  std::string mode = "bearing";  // bearing | containment | accel
   // bearing
   std::string shape = "triangle";
   int agents = 16;  // sphere only; other shapes have their own count
@@ -40,6 +41,10 @@ struct Config {
   double leader_radius_m = 0.9;
   std::string root_choice = "continuous";  // seed | continuous
   formation::LeaderMotion motion;
+  // accel (chapter 5): the seed's square of side accel_side_m
+  std::string accel_controller = "tilt";  // tilt | velocity
+  double accel_side_m = 0.8;
+  formation::AccelAgentConfig accel;
   // shared
   formation::FormationSchedule schedule;
   cf::TelemetryConfig telemetry;
@@ -69,16 +74,19 @@ class Flight {
   const formation::ContainmentAgents* containment() const {
     return containment_.get();
   }
+  const formation::AccelAgents* accel() const { return accel_.get(); }
   int n() const { return swarm_->n(); }
 
  private:
   std::vector<std::array<double, 3>> BearingStarts(std::uint64_t seed);
   std::vector<std::array<double, 3>> ContainmentStarts(std::uint64_t seed);
+  std::vector<std::array<double, 3>> AccelStarts(std::uint64_t seed);
 
   Config cfg_;
   std::unique_ptr<formation::Formation> formation_;
   std::shared_ptr<formation::BearingAgents> bearing_;
   std::shared_ptr<formation::ContainmentAgents> containment_;
+  std::shared_ptr<formation::AccelAgents> accel_;
   std::unique_ptr<cf::Swarm> swarm_;
   std::shared_ptr<formation::FormationHost> host_;
 };

@@ -118,5 +118,38 @@ TEST(FormationMonteCarlo, ContainmentKeepsFollowersInsideOnceIn) {
   EXPECT_EQ(held, runs);
 }
 
+// Chapter 5 on the drones: law (5.6) on the seed's square through the
+// seed's open-loop tilt mapping and through our velocity-loop controller.
+// Both hold the square at the defaults (4 seeds each: bearings within
+// 2 deg, d_21 within 2 cm of 0.8 m, the disk's slow direction); with a
+// 200 ms telemetry and 20 ms command latency the tilt mapping loses the
+// bearings on every seed and the closed velocity loop keeps them (its d_21
+// still 5 cm off after 60 s; the sweep in docs/FORMATION.md puts the
+// tilt's limit between 120 and 200 ms).
+TEST(FormationMonteCarlo, AccelerationControllersAndLatency) {
+  auto fly = [](const char* controller, double latency, std::uint64_t seed) {
+    Config cfg;
+    cfg.mode = "accel";
+    cfg.accel_controller = controller;
+    cfg.telemetry.latency_s = latency;
+    cfg.radio.latency_s = latency > 0 ? 0.02 : 0.0;
+    return Fly(cfg, 60.0, seed);
+  };
+  // holds: every bearing within 2 deg at the end, no collision
+  auto holds = [](const nlohmann::json& m) {
+    return m["converged"].get<bool>() && m["collisions"] == 0;
+  };
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    for (const char* c : {"tilt", "velocity"}) {
+      const nlohmann::json m = fly(c, 0.0, seed);
+      EXPECT_TRUE(holds(m)) << c << ", seed " << seed << ": " << m.dump();
+      EXPECT_LT(std::abs(m["final_d21_error_m"].get<double>()), 0.02) << c;
+    }
+    EXPECT_FALSE(holds(fly("tilt", 0.2, seed))) << "tilt at 200 ms " << seed;
+    EXPECT_TRUE(holds(fly("velocity", 0.2, seed)))
+        << "velocity at 200 ms " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace pg::formation_exp
