@@ -9,6 +9,7 @@ list(APPEND PG_CONTROLLER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/estimator.cc
   ${CMAKE_CURRENT_LIST_DIR}/firmware.cc
   ${CMAKE_CURRENT_LIST_DIR}/flight_controller.cc
+  ${CMAKE_CURRENT_LIST_DIR}/formation.cc
   ${CMAKE_CURRENT_LIST_DIR}/identify.cc
   ${CMAKE_CURRENT_LIST_DIR}/mixer.cc
   ${CMAKE_CURRENT_LIST_DIR}/onboard_commander.cc
@@ -19,5 +20,6 @@ list(APPEND PG_CONTROLLER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/radio_link.cc
   ${CMAKE_CURRENT_LIST_DIR}/rotors.cc
   ${CMAKE_CURRENT_LIST_DIR}/swarm_builder.cc
+  ${CMAKE_CURRENT_LIST_DIR}/swarm_metrics.cc
   ${CMAKE_CURRENT_LIST_DIR}/test_stand.cc
   ${CMAKE_CURRENT_LIST_DIR}/thrust_map.cc)

@@ -22,6 +22,7 @@
 
 #include "controllers/crazyflie/crazyflie_mjcf.h"
 #include "controllers/crazyflie/firmware.h"
+#include "controllers/crazyflie/param_blocks.h"
 #include "controllers/crazyflie/plant_io.h"
 #include "src/sim/simulation.h"
 
@@ -29,10 +30,9 @@ namespace pg::cf {
 
 enum class PlantKind { kFull, kLean };
 
-// Aerodynamic models (aero.h), attached in this order after the rotors.
-struct AeroSwitches {
-  bool rotor_drag = false, ground_effect = false, downwash = false;
-};
+// Aerodynamic models (aero.h) are switched by AeroSwitches
+// (param_blocks.h), attached in the order rotor drag, ground effect,
+// downwash, after the rotors.
 
 struct SwarmSpec {
   // the model: drones (poses, yaw, LED colours; if empty, `n` on a line),

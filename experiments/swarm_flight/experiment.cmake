@@ -1,5 +1,4 @@
 add_library(pg_swarm_flight STATIC
-  ${CMAKE_CURRENT_LIST_DIR}/formation.cc
   ${CMAKE_CURRENT_LIST_DIR}/swarm.cc)
 target_compile_options(pg_swarm_flight PRIVATE ${PG_WARNINGS})
 target_link_libraries(pg_swarm_flight PUBLIC pg_controllers)

@@ -2,65 +2,72 @@
 
 #include <cmath>
 
-#include "src/sim/fault_injection.h"
+#include "src/io/provenance.h"
+#include "src/sim/error.h"
 
 namespace pg {
 
-void DeclareSwarmParams(ParamSet& p) {
-  p.AddInt("swarm.n", 4, "number of Crazyflies", 1, 256);
-  p.AddDouble("swarm.mass", 0.027, "mass per drone, kg (decks add mass)", 0.02,
-              0.05);
-  p.AddChoice("formation.pattern", "circle", {"circle", "grid"},
-              "circle: rotating ring; grid: swaying grid");
-  p.AddDouble("formation.height", 0.8, "flight height, m", 0.2, 5.0);
-  p.AddDouble("formation.radius", 0.0, "ring radius, m (0: smallest safe)", 0.0,
-              20.0);
-  p.AddDouble("formation.spacing", 0.6, "grid spacing, m", 0.2, 5.0);
-  p.AddDouble("formation.speed", 0.25, "speed along the moving pattern, m/s",
-              0.0, 1.0);
-  p.AddDouble("schedule.takeoff_s", 2.0, "take-off duration, s", 0.5, 10.0);
-  p.AddDouble(
-      "schedule.move_s", 0.0,
-      "transfer to the formation, s (0: longest path at 0.5 m/s, >= 2 s)", 0.0,
-      60.0);
-  p.AddDouble("schedule.land_s", 2.5, "landing duration, s", 0.5, 10.0);
-  p.AddBool("positioning.noise", true, "noise on the positioning fixes");
-  p.AddDouble("positioning.std_m", 0.001, "positioning noise, m (1 sigma)", 0.0,
-              0.1);
-  p.AddDouble("radio.latency_s", 0.0, "one-way radio latency, s", 0.0, 0.5);
-  p.AddDouble("radio.loss", 0.0, "packet loss probability", 0.0, 1.0);
-  p.AddBool("aero.rotor_drag", false, "rotor/body drag (Foerster eq. 4.2)");
-  p.AddBool("aero.ground_effect", false, "ground effect (Shi et al. 2019)");
-  p.AddBool("aero.downwash", false, "downwash on drones below others");
-  p.AddDouble("sim.timestep", 0.001, "physics step, s (divides the 1 ms tick)",
-              1e-4, 0.001);
+namespace {
+
+ParamBinding<FormationSpec> FormationParams() {
+  using F = FormationSpec;
+  ParamBinding<F> b;
+  b.Bind("swarm.n", &F::n, "", {1, 256}, "number of Crazyflies");
+  b.Bind("formation.pattern", &F::pattern, {"circle", "grid"},
+         "circle: rotating ring; grid: swaying grid");
+  b.Bind("formation.height_m", &F::height, "m", {0.2, 5.0}, "flight height");
+  b.Bind("formation.radius_m", &F::radius, "m", {0.0, 20.0},
+         "ring radius (0: smallest safe)");
+  b.Bind("formation.spacing_m", &F::spacing, "m", {0.2, 5.0}, "grid spacing");
+  b.Bind("formation.speed_m_s", &F::speed, "m/s", {0.0, 1.0},
+         "speed along the moving pattern");
+  return b;
 }
 
-SwarmSetup SwarmSetupFromParams(const ParamSet& p, std::uint64_t seed,
-                                double duration) {
-  SwarmSetup s;
-  s.formation.n = static_cast<int>(p.GetInt("swarm.n"));
-  s.formation.pattern = p.GetString("formation.pattern");
-  s.formation.height = p.GetDouble("formation.height");
-  s.formation.radius = p.GetDouble("formation.radius");
-  s.formation.spacing = p.GetDouble("formation.spacing");
-  s.formation.speed = p.GetDouble("formation.speed");
-  s.mass = p.GetDouble("swarm.mass");
-  s.takeoff_s = p.GetDouble("schedule.takeoff_s");
-  s.move_s = p.GetDouble("schedule.move_s");
-  s.land_s = p.GetDouble("schedule.land_s");
-  s.positioning_noise = p.GetBool("positioning.noise");
-  s.positioning_std = p.GetDouble("positioning.std_m");
-  s.radio_latency = p.GetDouble("radio.latency_s");
-  s.radio_loss = p.GetDouble("radio.loss");
-  s.rotor_drag = p.GetBool("aero.rotor_drag");
-  s.ground_effect = p.GetBool("aero.ground_effect");
-  s.downwash = p.GetBool("aero.downwash");
-  s.timestep = p.GetDouble("sim.timestep");
-  s.duration = duration;
-  s.debug_nan_at = p.GetDouble("debug.nan_at_s");
-  s.seed = seed;
-  return s;
+ParamBinding<cf::RadioConfig> RadioParams() {
+  ParamBinding<cf::RadioConfig> b;
+  b.Bind("radio.latency_s", &cf::RadioConfig::latency_s, "s", {0.0, 0.5},
+         "one-way radio latency");
+  b.Bind("radio.loss", &cf::RadioConfig::loss, "", {0.0, 1.0},
+         "packet loss probability");
+  return b;
+}
+
+}  // namespace
+
+ParamBinding<SwarmSetup> SwarmParams() {
+  using S = SwarmSetup;
+  ParamBinding<S> b;
+  b.Include(&S::formation, FormationParams());
+  b.Include(&S::plant, cf::PlantParamBlock().Only({"crazyflie.mass_kg"}));
+  b.Bind("schedule.takeoff_s", &S::takeoff_s, "s", {0.5, 10.0},
+         "take-off duration");
+  b.Bind("schedule.move_s", &S::move_s, "s", {0.0, 60.0},
+         "transfer to the formation (0: longest path at 0.5 m/s, >= 2 s)");
+  b.Bind("schedule.land_s", &S::land_s, "s", {0.5, 10.0}, "landing duration");
+  b.Include(&S::positioning, cf::PositioningParamBlock());
+  b.Include(&S::radio, RadioParams());
+  b.Include(&S::aero, cf::AeroParamBlock());
+  b.Include(&S::sim, SimParamBlock().Only({"sim.timestep_s"}));
+  b.Renamed("swarm.mass", "crazyflie.mass_kg")
+      .Renamed("formation.height", "formation.height_m")
+      .Renamed("formation.radius", "formation.radius_m")
+      .Renamed("formation.spacing", "formation.spacing_m")
+      .Renamed("formation.speed", "formation.speed_m_s")
+      .Renamed("sim.timestep", "sim.timestep_s");
+  return b;
+}
+
+void ValidateSwarmParams(const ParamSet& p) {
+  // the physics step must divide the firmware's 1 ms tick (and so the
+  // 10 ms radio period of the host script)
+  const double dt = p.GetDouble("sim.timestep_s");
+  const double ratio = 0.001 / dt;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+    throw Error("parameter 'sim.timestep_s': " + FormatReadable(dt, 6) +
+                " s does not divide the firmware's 1 ms tick (use 0.001 / k "
+                "for a whole k, e.g. 0.0005 or 0.00025)");
+  }
 }
 
 SwarmScript::SwarmScript(const SwarmSetup& setup, const Formation& formation,
@@ -109,7 +116,8 @@ void SwarmScript::Compute(const mjModel*, mjData* d) {
 
 double TransferTime(const SwarmSetup& s, const Formation& f) {
   if (s.move_s > 0) return s.move_s;
-  const std::vector<Vec3> floor = FloorGrid(s.formation.n, s.formation.spacing);
+  const std::vector<Vec3> floor =
+      cf::FloorGrid(s.formation.n, s.formation.spacing);
   double longest = 0;
   for (int i = 0; i < s.formation.n; ++i) {
     const Vec3 p = f.Target(i, 0.0);
@@ -124,12 +132,12 @@ SwarmFlight::SwarmFlight(const SwarmSetup& setup)
   setup_.move_s = TransferTime(setup, formation_);
   cf::SwarmSpec spec;
   spec.name = "swarm";
-  spec.model.mass = setup.mass;
-  spec.model.timestep = setup.timestep;
+  spec.model.mass = setup.plant.mass_kg;
+  spec.model.timestep = setup.sim.timestep_s;
   spec.model.visuals = setup.visuals;
   spec.plant = cf::PlantKind::kLean;
   const int n = setup.formation.n;
-  const std::vector<Vec3> floor = FloorGrid(n, setup.formation.spacing);
+  const std::vector<Vec3> floor = cf::FloorGrid(n, setup.formation.spacing);
   for (int i = 0; i < n; ++i) {
     cf::DroneSpec d;
     d.pos = {floor[i][0], floor[i][1], cf::kRestHeight};
@@ -140,22 +148,16 @@ SwarmFlight::SwarmFlight(const SwarmSetup& setup)
                   0.5 + 0.5 * std::cos(6.2832 * (hue - 2.0 / 3)), 1.0};
     spec.model.drones.push_back(d);
   }
-  spec.firmware.period_s = setup.timestep;
-  spec.firmware.positioning.noise = setup.positioning_noise;
-  spec.firmware.positioning.noise_std_m = setup.positioning_std;
-  spec.firmware.radio.latency_s = setup.radio_latency;
-  spec.firmware.radio.loss = setup.radio_loss;
+  spec.firmware.period_s = setup.sim.timestep_s;
+  spec.firmware.positioning = setup.positioning;
+  spec.firmware.radio = setup.radio;
   spec.seed = setup.seed;
-  spec.aero = {setup.rotor_drag, setup.ground_effect, setup.downwash};
+  spec.aero = setup.aero;
   swarm_ = std::make_unique<cf::Swarm>(spec);
   // the host script runs before the firmware
   script_ =
       std::make_shared<SwarmScript>(setup_, formation_, swarm_->firmwares());
   swarm_->sim().AddController(script_);
-  if (setup.debug_nan_at >= 0) {
-    swarm_->sim().AddForceModel(
-        std::make_shared<NanForceInjection>(setup.debug_nan_at));
-  }
   swarm_->Start();
 }
 

@@ -1,32 +1,35 @@
 // A Crazyflie swarm flight: the swarm (controllers/crazyflie/swarm_builder.h)
 // and a host script (the cflib side) that commands take-off, the
-// formation, and landing through each drone's commander at the radio rate.
+// formation (controllers/crazyflie/formation.h) and landing through each
+// drone's commander at the radio rate.
 #ifndef PG_EXPERIMENTS_SWARM_FLIGHT_SWARM_H_
 #define PG_EXPERIMENTS_SWARM_FLIGHT_SWARM_H_
 
 #include <memory>
 #include <vector>
 
+#include "controllers/crazyflie/formation.h"
+#include "controllers/crazyflie/param_blocks.h"
 #include "controllers/crazyflie/swarm_builder.h"
-#include "experiments/swarm_flight/formation.h"
-#include "src/io/params.h"
+#include "src/io/shared_params.h"
 
 namespace pg {
 
+using cf::Formation;
+using cf::FormationSpec;
+using cf::Vec3;
+
 struct SwarmSetup {
-  double debug_nan_at = -1;  // s; >= 0 injects a NaN force (tests)
-  FormationSpec formation;
-  double mass = 0.027;      // kg per drone
-  double timestep = 0.001;  // s (the firmware's 1 kHz tick)
+  FormationSpec formation;  // its n is the drone count
+  cf::PlantParams plant;    // only the mass is offered
+  SimParams sim;            // only the step: the firmware's 1 kHz tick
   double takeoff_s = 2.0;   // take-off duration
   double move_s = 0.0;      // floor-to-formation transfer (0: automatic)
   double land_s = 2.5;      // landing duration
   double duration = 14.0;   // whole run, s
-  bool positioning_noise = true;
-  double positioning_std = 0.001;  // m
-  double radio_latency = 0.0;      // s
-  double radio_loss = 0.0;         // 0..1
-  bool rotor_drag = false, ground_effect = false, downwash = false;
+  cf::PositioningConfig positioning;
+  cf::RadioConfig radio;
+  cf::AeroSwitches aero;
   // render-only geoms in the model (the video); the dynamics are the same
   // bit for bit without them
   bool visuals = true;
@@ -36,9 +39,12 @@ struct SwarmSetup {
   double land_start() const { return duration - land_s - 0.5; }
 };
 
-void DeclareSwarmParams(ParamSet& p);
-SwarmSetup SwarmSetupFromParams(const ParamSet& p, std::uint64_t seed,
-                                double duration);
+// swarm.*, formation.*, schedule.*, radio.* and the shared blocks the
+// flight uses (crazyflie.mass_kg, sim.timestep_s, positioning.*, aero.*)
+ParamBinding<SwarmSetup> SwarmParams();
+// sim.timestep_s must divide the firmware's 1 ms tick (throws pg::Error
+// naming the key; RunExperiment calls it before the run folder exists)
+void ValidateSwarmParams(const ParamSet& p);
 
 // The cflib-side script as a controller at the radio period (10 ms): its
 // state is the phase it has commanded; it writes no ctrl.

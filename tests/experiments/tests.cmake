@@ -21,7 +21,7 @@ add_executable(failure_check ${CMAKE_CURRENT_LIST_DIR}/failure_check.cc)
 target_link_libraries(failure_check PRIVATE pg_core)
 set_target_properties(failure_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${CMAKE_BINARY_DIR}/tests)
-foreach(exp ball_throw swarm_flight)
+foreach(exp ball_throw swarm_flight hunt)
   if(TARGET ${exp})
     add_test(NAME failure.${exp}
              COMMAND failure_check $<TARGET_FILE:${exp}>
@@ -38,7 +38,10 @@ set(pg_param_cases
   "ball_throw|sim.timestep=0.001|'sim.timestep' is now 'sim.timestep_s'"
   "cf_attitude_analysis|plant.mass=0.03|'plant.mass' is now 'crazyflie.mass_kg'"
   "cf_sysid|stand.dt=0.001|'stand.dt' is now 'stand.timestep_s'"
-  "cf_sysid|sim.integrator=Euler|unknown parameter 'sim.integrator'")
+  "cf_sysid|sim.integrator=Euler|unknown parameter 'sim.integrator'"
+  "swarm_flight|swarm.mass=0.03|'swarm.mass' is now 'crazyflie.mass_kg'"
+  "swarm_flight|formation.speed=0.3|'formation.speed' is now 'formation.speed_m_s'"
+  "swarm_flight|sim.integrator=Euler|unknown parameter 'sim.integrator'")
 foreach(case ${pg_param_cases})
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 exp)

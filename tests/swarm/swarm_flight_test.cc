@@ -14,7 +14,7 @@ namespace {
 TEST(FormationTest, SafeRadiusKeepsNeighboursApart) {
   // chord between neighbours = 2 R sin(pi / n)
   for (int n : {3, 4, 16, 64}) {
-    const double r = SafeRadius(n, 0.35);
+    const double r = cf::SafeRadius(n, 0.35);
     EXPECT_NEAR(2 * r * std::sin(M_PI / n), 0.35, 1e-12) << n;
   }
   FormationSpec spec;
@@ -30,7 +30,7 @@ TEST(SwarmFlightTest, RingIsTrackedWithThePositionLoopLag) {
   SwarmSetup setup;
   setup.formation.n = 4;
   setup.duration = 14.0;
-  setup.positioning_noise = false;
+  setup.positioning.noise = false;
   SwarmFlight flight(setup);
   Simulation& sim = flight.sim();
   const SwarmScript& script = flight.script();

@@ -1,4 +1,4 @@
-#include "experiments/swarm_flight/formation.h"
+#include "controllers/crazyflie/formation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "src/sim/error.h"
 
-namespace pg {
+namespace pg::cf {
 
 std::vector<Vec3> FloorGrid(int n, double spacing) {
   const int cols =
@@ -68,4 +68,4 @@ Vec3 Formation::Slot(int k, double tau) const {
 
 Vec3 Formation::Target(int i, double tau) const { return Slot(slot_[i], tau); }
 
-}  // namespace pg
+}  // namespace pg::cf

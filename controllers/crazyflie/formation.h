@@ -1,13 +1,14 @@
 // Formation patterns for a swarm flight: where each drone starts on the
-// floor and where it should be at time t during the formation phase.
-#ifndef PG_EXPERIMENTS_SWARM_FLIGHT_FORMATION_H_
-#define PG_EXPERIMENTS_SWARM_FLIGHT_FORMATION_H_
+// floor and where it should be at time t during the formation phase
+// (positions in the world frame [m], z up).
+#ifndef CONTROLLERS_CRAZYFLIE_FORMATION_H_
+#define CONTROLLERS_CRAZYFLIE_FORMATION_H_
 
 #include <array>
 #include <string>
 #include <vector>
 
-namespace pg {
+namespace pg::cf {
 
 using Vec3 = std::array<double, 3>;
 
@@ -46,6 +47,6 @@ class Formation {
   std::vector<int> slot_;
 };
 
-}  // namespace pg
+}  // namespace pg::cf
 
-#endif  // PG_EXPERIMENTS_SWARM_FLIGHT_FORMATION_H_
+#endif  // CONTROLLERS_CRAZYFLIE_FORMATION_H_
