@@ -222,10 +222,15 @@ std::string CrazyflieMjcf(const SwarmConfig& cfg) {
     << cfg.integrator << "\" gravity=\"0 0 " << Num(-kGravity) << "\""
     << (cfg.explicit_contacts ? " collision=\"predefined\"" : "") << "/>\n";
   // room for every drone resting on the floor (4 box corners each) and for
-  // drone-drone contacts: 2.2.2's default of 100 contacts fills at ~25 drones
+  // drone-drone contacts: 2.2.2's default of 100 contacts fills at ~25 drones.
+  // A resting drone takes 16 constraint rows (4 contacts, condim 3:
+  // pyramidal, 4 rows each); 2.2.2's mjData holds njmax^2 numbers (efc_AR,
+  // 12 bytes each), so 60 rows per drone overflowed its arena at 202
+  // drones. Beyond 22 drones: 20 rows per drone and 1000 for drone-drone
+  // contacts (a full table is the fatal CNSTRFULL warning, never silent).
   const int n = static_cast<int>(drones.size());
   x << "  <size nconmax=\"" << std::max(100, 12 * n + 20) << "\" njmax=\""
-    << std::max(500, 60 * n + 100) << "\"/>\n";
+    << std::max(500, std::min(60 * n + 100, 20 * n + 1000)) << "\"/>\n";
   x << "  <visual><global offwidth=\"1280\" offheight=\"720\"/></visual>\n";
   x << "  <asset>\n"
        "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" "

@@ -68,3 +68,20 @@ else()
   gtest_discover_tests(thread_test DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS "hostile;threads")
 endif()
+
+# swarm_flight (issue 10): a physics step that does not divide the
+# firmware's 1 ms tick is refused before the run folder exists, naming the
+# key; the largest advertised swarm (swarm.n = 256) starts and flies
+if(TARGET swarm_flight)
+  set(pg_swarm_hostile ${CMAKE_BINARY_DIR}/hostile/swarm_flight_extra)
+  add_test(NAME hostile.swarm_flight.timestep
+           COMMAND sh -c "rm -rf \"$1\"; \"$0\" --quiet --no-video --out \"$1\" --set sim.timestep_s=0.0003; rc=$?; [ $rc -eq 2 ] && [ ! -e \"$1\" ] && echo REFUSED_BEFORE_FOLDER"
+                   $<TARGET_FILE:swarm_flight> ${pg_swarm_hostile}/timestep)
+  set_tests_properties(hostile.swarm_flight.timestep PROPERTIES LABELS hostile
+    PASS_REGULAR_EXPRESSION "'sim.timestep_s'.*REFUSED_BEFORE_FOLDER")
+  add_test(NAME hostile.swarm_flight.n256
+           COMMAND sh -c "rm -rf \"$1\"; \"$0\" --quiet --no-video --duration 0.05 --out \"$1\" --set swarm.n=256 && grep -q '\"status\": \"completed\"' \"$1/metrics.json\" && grep -q '\"drones\": 256' \"$1/metrics.json\" && echo FLEW_256"
+                   $<TARGET_FILE:swarm_flight> ${pg_swarm_hostile}/n256)
+  set_tests_properties(hostile.swarm_flight.n256 PROPERTIES LABELS hostile
+    TIMEOUT 300 PASS_REGULAR_EXPRESSION "FLEW_256")
+endif()
