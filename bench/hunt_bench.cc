@@ -13,8 +13,8 @@
 
 #include "bench/ratio_reporter.h"
 #include "controllers/crazyflie/params.h"
-#include "experiments/hunt/hunt_metrics.h"
-#include "experiments/hunt/hunt_report.h"
+#include "controllers/hunting/hunt_trace.h"
+#include "experiments/hunt/hunt_world.h"
 #include "src/sim/model.h"
 
 namespace pg {
@@ -39,8 +39,12 @@ void BM_HuntRun(benchmark::State& state) {
   long steps = 0;
   for (auto _ : state) {
     hunt_exp::HuntRun run(setup);
-    hunt_exp::HuntLog log(setup.hunters);
-    log.Attach(run, LogPath());
+    hunt::HuntTrace trace(setup.hunters);
+    run.loop().Log(LogPath(), trace.Columns(), run.sample_every(),
+                   [&](std::vector<double>& row) {
+                     trace.Row(run.world(), run.metrics(),
+                               run.world().sim().step_time(), row);
+                   });
     steps += run.Run().steps;
     benchmark::DoNotOptimize(run.Summary().encircle_time_s);
   }
@@ -55,7 +59,7 @@ void BM_BareStep(benchmark::State& state) {
   hunt_exp::HuntWorld world(DefaultSetup());
   const mjModel* m = world.sim().model();
   DataPtr d(mj_makeData(m));
-  const double weight = DefaultSetup().mass * cf::kGravity;
+  const double weight = DefaultSetup().plant.mass_kg * cf::kGravity;
   auto reset = [&] {
     mj_resetData(m, d.get());
     const double h = 0.5 * M_PI / 180;

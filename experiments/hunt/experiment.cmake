@@ -1,9 +1,6 @@
 add_library(pg_hunt STATIC
-  ${CMAKE_CURRENT_LIST_DIR}/hunt_metrics.cc
-  ${CMAKE_CURRENT_LIST_DIR}/hunt_report.cc
   ${CMAKE_CURRENT_LIST_DIR}/hunt_setup.cc
-  ${CMAKE_CURRENT_LIST_DIR}/hunt_sweeps.cc
-  ${CMAKE_CURRENT_LIST_DIR}/hunt_video.cc
+  ${CMAKE_CURRENT_LIST_DIR}/hunt_studies.cc
   ${CMAKE_CURRENT_LIST_DIR}/hunt_world.cc)
 target_compile_options(pg_hunt PRIVATE ${PG_WARNINGS})
 target_link_libraries(pg_hunt PUBLIC pg_controllers pg_core)

@@ -1,14 +1,15 @@
 // Configuration of the cooperative-hunting experiment (seed 000): N hunter
 // Crazyflies encircle a target Crazyflie on the vertices of a platonic
-// solid, every drone on the full plant with its firmware.
+// solid, every drone on the lean plant with its firmware.
 #ifndef PG_EXPERIMENTS_HUNT_HUNT_SETUP_H_
 #define PG_EXPERIMENTS_HUNT_HUNT_SETUP_H_
 
 #include <cstdint>
 #include <string>
 
+#include "controllers/crazyflie/param_blocks.h"
 #include "controllers/hunting/hunt_planner.h"
-#include "src/io/params.h"
+#include "src/io/param_binding.h"
 
 namespace pg::hunt_exp {
 
@@ -20,7 +21,6 @@ enum class ControlPath { kLqr, kFirmware };
 struct HuntSetup : hunt::HuntPlannerConfig {
   TargetMotion motion = TargetMotion::kStatic;
   ControlPath path = ControlPath::kLqr;
-  bool downwash = false;
   double tolerance = 0.1;  // vertex tolerance of "encircled" [m]
   double hold_s = 2.0;     // ... held this long [s]
   // target: hover point and motion (after take-off)
@@ -33,24 +33,27 @@ struct HuntSetup : hunt::HuntPlannerConfig {
   double start_radius = 1.6;  // [m] ring radius / cluster distance
   double takeoff_s = 2.0;     // take-off duration [s]
   double hunt_start_s = 3.0;  // hunting starts [s]
-  // plant
-  double mass = 0.027;
+  // plant (only the mass is offered), physics step [s], downwash
+  cf::PlantParams plant;
   double timestep = 0.001;
+  cf::AeroSwitches aero;
+  cf::PositioningConfig positioning;
   // render-only geoms in the model (off for runs without video: same
   // dynamics bit for bit, cheaper steps)
   bool visuals = true;
-  bool positioning_noise = true;
-  double positioning_std = 0.001;
   double duration = 25.0;
   std::uint64_t seed = 1;
 };
 
-void DeclareHuntParams(ParamSet& p);
-HuntSetup HuntSetupFromParams(const ParamSet& p, std::uint64_t seed,
-                              double duration);
+// hunt.*, target.*, the planner's block (controllers/hunting/
+// planner_params.h), aero.downwash, crazyflie.mass_kg and positioning.*
+ParamBinding<HuntSetup> HuntParams();
+// checks what bounds cannot (the arena's floor below its ceiling), naming
+// the keys; RunExperiment calls it before the run folder exists
+void ValidateHuntParams(const ParamSet& p);
 const char* MotionName(TargetMotion m);
-// short label of the configuration, e.g. "design 1, static, avoid on, downwash
-// off"
+// short label of the configuration, e.g. "design 1, static target,
+// avoidance on, downwash off"
 std::string SetupLabel(const HuntSetup& s);
 
 }  // namespace pg::hunt_exp

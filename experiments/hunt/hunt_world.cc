@@ -50,7 +50,8 @@ HuntScript::HuntScript(const HuntSetup& setup,
   hunt::TrackerParams tp;
   tp.dt = period();
   // the seed's linear thrust map, centred on the hover PWM
-  tp.min_thrust_pwm = 2.0 * cf::HoverPwm(setup.mass) - tp.max_thrust_pwm;
+  tp.min_thrust_pwm =
+      2.0 * cf::HoverPwm(setup.plant.mass_kg) - tp.max_thrust_pwm;
   trackers_.assign(setup.hunters, hunt::HunterTracker(tp));
   position_kp_ = cf::DefaultGains().x.kp;
 }
@@ -108,7 +109,7 @@ HuntWorld::HuntWorld(const HuntSetup& setup) : setup_(setup) {
   const int n = setup.hunters;
   cf::SwarmSpec spec;
   spec.name = "hunt";
-  spec.model.mass = setup.mass;
+  spec.model.mass = setup.plant.mass_kg;
   spec.model.timestep = setup.timestep;
   spec.model.visuals = setup.visuals;  // render-only geoms for the video
   spec.plant = cf::PlantKind::kLean;
@@ -124,10 +125,9 @@ HuntWorld::HuntWorld(const HuntSetup& setup) : setup_(setup) {
     spec.model.drones.push_back(d);
   }
   spec.firmware.period_s = setup.timestep;
-  spec.firmware.positioning.noise = setup.positioning_noise;
-  spec.firmware.positioning.noise_std_m = setup.positioning_std;
+  spec.firmware.positioning = setup.positioning;
   spec.seed = setup.seed;
-  spec.aero.downwash = setup.downwash;
+  spec.aero.downwash = setup.aero.downwash;
   swarm_ = std::make_unique<cf::Swarm>(spec);
   // host script first, then the firmware of every drone
   script_ = std::make_shared<HuntScript>(setup_, swarm_->firmwares());
@@ -138,5 +138,24 @@ HuntWorld::HuntWorld(const HuntSetup& setup) : setup_(setup) {
 Vec HuntWorld::Position(int i) const { return ToVec(swarm_->Position(i)); }
 
 Vec HuntWorld::Velocity(int i) const { return ToVec(swarm_->Velocity(i)); }
+
+HuntRun::HuntRun(const HuntSetup& setup, bool progress)
+    : world_(setup),
+      metrics_(
+          {setup.hunters, setup.tolerance, setup.hold_s, setup.hunt_start_s}),
+      sample_every_(
+          std::max(1, static_cast<int>(std::lround(0.01 / setup.timestep)))),
+      loop_(world_.sim(), {setup.duration, "hunt", progress}) {
+  loop_.Add(
+      [this](Simulation&) { metrics_.StepContacts(world_.DroneContacts()); });
+  loop_.Add([this](Simulation& sim) { metrics_.Sample(world_, sim.time()); },
+            sample_every_);
+}
+
+hunt::HuntSummary RunHunt(const HuntSetup& setup) {
+  HuntRun run(setup);
+  run.Run();
+  return run.Summary();
+}
 
 }  // namespace pg::hunt_exp

@@ -3,7 +3,8 @@
 // (controllers/crazyflie/swarm_builder.h), and the host script (the cflib
 // side) at the 10 ms radio period that takes off, flies the target and
 // streams every hunter's command from the planner
-// (controllers/hunting/hunt_planner.h).
+// (controllers/hunting/hunt_planner.h); and a run of it: the world, its
+// metrics (controllers/hunting/hunt_metrics.h) and the run loop.
 #ifndef PG_EXPERIMENTS_HUNT_HUNT_WORLD_H_
 #define PG_EXPERIMENTS_HUNT_HUNT_WORLD_H_
 
@@ -11,9 +12,12 @@
 #include <vector>
 
 #include "controllers/crazyflie/swarm_builder.h"
+#include "controllers/hunting/hunt_metrics.h"
 #include "controllers/hunting/hunt_planner.h"
+#include "controllers/hunting/hunt_view.h"
 #include "controllers/hunting/tracker.h"
 #include "experiments/hunt/hunt_setup.h"
+#include "src/run/run_loop.h"
 
 namespace pg::hunt_exp {
 
@@ -47,16 +51,18 @@ class HuntScript : public Controller {
   int phase_ = 0;
 };
 
-class HuntWorld {
+class HuntWorld : public hunt::HuntView {
  public:
   explicit HuntWorld(const HuntSetup& setup);
   Simulation& sim() { return swarm_->sim(); }
   const Simulation& sim() const { return swarm_->sim(); }
   const HuntSetup& setup() const { return setup_; }
-  int hunters() const { return setup_.hunters; }
   const HuntScript& script() const { return *script_; }
-  // true position / velocity of drone i (i = hunters(): the target)
-  Vec Position(int i) const;
+  // HuntView: true position of drone i (i = hunters(): the target)
+  int hunters() const override { return setup_.hunters; }
+  const HuntPlanner& planner() const override { return script_->planner(); }
+  bool hunting() const override { return script_->hunting(); }
+  Vec Position(int i) const override;
   Vec Velocity(int i) const;
   // drone-drone contacts in the current step
   int DroneContacts() const { return swarm_->DroneContacts(); }
@@ -66,6 +72,34 @@ class HuntWorld {
   std::unique_ptr<cf::Swarm> swarm_;
   std::shared_ptr<HuntScript> script_;
 };
+
+// A run: the world, its metrics (collisions every step, vertex errors every
+// 10 ms) and the run loop stepping it to the setup's duration (or Ctrl-C).
+class HuntRun {
+ public:
+  explicit HuntRun(const HuntSetup& setup, bool progress = false);
+  HuntWorld& world() { return world_; }
+  const HuntWorld& world() const { return world_; }
+  const hunt::HuntMetrics& metrics() const { return metrics_; }
+  RunLoop& loop() { return loop_; }
+  // physics steps between metric samples (10 ms)
+  int sample_every() const { return sample_every_; }
+  // `f` after each metric sample
+  void OnSample(std::function<void(Simulation&)> f) {
+    loop_.Add(std::move(f), sample_every_);
+  }
+  RunResult Run() { return loop_.Run(); }
+  hunt::HuntSummary Summary() const { return metrics_.Summary(world_); }
+
+ private:
+  HuntWorld world_;
+  hunt::HuntMetrics metrics_;
+  int sample_every_;
+  RunLoop loop_;
+};
+
+// Runs a whole hunt without outputs (tests, comparison).
+hunt::HuntSummary RunHunt(const HuntSetup& setup);
 
 }  // namespace pg::hunt_exp
 

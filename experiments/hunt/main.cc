@@ -5,88 +5,116 @@
 // pursuit), design #2 (online look-ahead) or our simultaneous timed arcs
 // through the seed's spline, Olfati-Saber avoidance, and the seed's LQR
 // tracker (send_setpoint) or the firmware's position loop. Every drone runs
-// its firmware on the full plant. Writes the trajectories, metrics, plots,
+// its firmware on the lean plant. Writes the trajectories, metrics, plots,
 // an MP4, and with compare.enabled a comparison grid.
-#include "experiments/hunt/hunt_report.h"
-#include "experiments/hunt/hunt_sweeps.h"
-#include "experiments/hunt/hunt_video.h"
+#include "controllers/crazyflie/crazyflie_mjcf.h"
+#include "controllers/hunting/hunt_decor.h"
+#include "controllers/hunting/hunt_trace.h"
+#include "experiments/hunt/hunt_studies.h"
 #include "src/io/experiment.h"
+#include "src/io/provenance.h"
+#include "src/io/shared_params.h"
 
 namespace pg {
 namespace {
 
 using namespace hunt_exp;
 
-void Declare(ParamSet& p) {
-  DeclareHuntParams(p);
-  p.AddBool(
-      "compare.enabled", false,
-      "also run the grid design x target motion x avoidance x downwash (no "
-      "video) and write comparison.md");
-  p.AddBool("sweep.alphas", false,
-            "also fly design 2 with small, default and large alphas (no "
-            "video) and plot their vertex errors and paths");
-  p.AddBool("sweep.design1", false,
-            "also fly design 1 with 10/20/50 waypoints (seed figure 16) and "
-            "look-ahead 5/15/30 cm (figure 19), no video");
-  p.SetDefault("video.width", "1280");
-  p.SetDefault("video.height", "480");
+// the studies beside the one run (hunt_studies.h), each without video
+struct Studies {
+  bool compare = false, alphas = false, design1 = false;
+};
+
+ParamBinding<Studies> StudyParams() {
+  ParamBinding<Studies> b;
+  b.Bind("compare.enabled", &Studies::compare,
+         "also run the grid design x target motion x avoidance x downwash "
+         "and write comparison.md");
+  b.Bind("sweep.alphas", &Studies::alphas,
+         "also fly design 2 with small, default and large alphas and plot "
+         "their vertex errors and paths");
+  b.Bind("sweep.design1", &Studies::design1,
+         "also fly design 1 with 10/20/50 waypoints (seed figure 16) and "
+         "look-ahead 5/15/30 cm (figure 19)");
+  return b;
 }
 
-void Run(RunContext& ctx) {
-  HuntSetup setup = HuntSetupFromParams(ctx.params, ctx.seed, ctx.duration);
-  setup.visuals = ctx.video;
+void Declare(ParamSet& p) {
+  HuntParams().Declare(p);
+  StudyParams().Declare(p);
+  VideoParamBlock().Declare(p, VideoParams{true, 1280, 480});
+  // honoured by every Simulation (src/sim/fault_injection.h)
+  DebugParamBlock().Declare(p);
+}
+
+// overview and target views, the vertices and edges, a two-line overlay
+void RecordHunt(HuntRun& run, const std::string& path,
+                const VideoOptions& options) {
+  const HuntWorld& world = run.world();
+  const hunt::HuntMetrics& metrics = run.metrics();
+  const HuntSetup& s = world.setup();
+  auto recorder = std::make_unique<Recorder>(
+      world.sim().model(), path, options,
+      std::vector<CameraView>{
+          CameraView::Free(s.target_x, s.target_y, 0.7 * s.target_z,
+                           2.2 * s.start_radius + 1.5, 60, -25),
+          CameraView::Tracking(cf::DroneName(s.hunters), 2.5 * s.l + 0.8, 135,
+                               -20)},
+      2);
+  recorder->renderer().set_decorator([&world, &metrics](mjvScene* scene) {
+    hunt::DrawHunt(world, metrics.formed_now(), scene);
+  });
+  const std::string line1 = std::to_string(s.hunters) + " hunters (" +
+                            hunt::SolidName(world.planner().solid()) +
+                            "), red: target";
+  run.loop().Record(std::move(recorder), [&s, &metrics, line1] {
+    return std::vector<std::string>{
+        line1, SetupLabel(s) + (metrics.formed_now() ? "  -- ENCIRCLED" : "")};
+  });
+}
+
+void PutMetrics(RunContext& ctx, const HuntRun& run, const RunResult& result) {
+  const HuntSetup& s = run.world().setup();
+  const hunt::Solid solid = hunt::SolidForCount(s.hunters);
   // avoidance reaching near the solid's edge pushes neighbours off their
-  // vertices: 20 hunters at l = 0.6 m (edges of 0.43 m) with d' = 0.4 m
-  // encircle after 21 s, with d' = 0.35 m after 4.4 s (docs/HUNTING.md)
-  const double edge =
-      hunt::EdgeLength(hunt::SolidForCount(setup.hunters), setup.l);
-  // the planner caps d' at avoid.edge_fraction of the edge
-  const double avoid_d =
-      hunt::AvoidanceDistanceFor(hunt::SolidForCount(setup.hunters), setup.l,
-                                 setup.flocking.d, setup.avoid_edge_fraction);
-  const bool crowded = setup.avoidance && avoid_d > 0.9 * edge;
+  // vertices (docs/HUNTING.md); the planner caps d' at avoid.edge_fraction
+  const double edge = hunt::EdgeLength(solid, s.l);
+  const double avoid_d = hunt::AvoidanceDistanceFor(solid, s.l, s.flocking.d,
+                                                    s.avoid_edge_fraction);
+  const bool crowded = s.avoidance && avoid_d > 0.9 * edge;
   if (crowded) {
-    ctx.folder.Log("hunt: note: avoidance distance " + FormatDouble(avoid_d) +
+    ctx.folder.Log("hunt: note: avoidance distance " + FormatReadable(avoid_d) +
                    " m is within 10 % of the solid's edge length " +
-                   FormatDouble(edge) +
+                   FormatReadable(edge) +
                    " m: neighbours near their vertices repel each other "
-                   "(raise hunt.l or lower avoid.distance)");
+                   "(raise hunt.l_m or lower avoid.distance_m)");
   }
-  HuntRun run(setup, ctx.progress);
-  HuntLog log(setup.hunters);
-  log.Attach(run, ctx.folder.Path("hunt.csv"));
-  if (ctx.video) {
-    RecordHunt(run, ctx.folder.Path("hunt.mp4"),
-               VideoOptionsFromParams(ctx.params));
-  }
-  const RunResult result = run.Run();
-  log.SavePlots(run.world(),
-                [&](const std::string& name) { return ctx.folder.Path(name); });
-  const HuntSummary summary = run.Summary();
-  ctx.metrics = SummaryJson(summary);
-  ctx.metrics["hunters"] = setup.hunters;
-  ctx.metrics["solid"] = hunt::SolidName(hunt::SolidForCount(setup.hunters));
-  ctx.metrics["configuration"] = SetupLabel(setup);
+  ctx.metrics = SummaryJson(run.Summary());
+  ctx.metrics["hunters"] = s.hunters;
+  ctx.metrics["solid"] = hunt::SolidName(solid);
+  ctx.metrics["configuration"] = SetupLabel(s);
   ctx.metrics["edge_length_m"] = edge;
   ctx.metrics["avoidance_reaches_neighbours"] = crowded;
   ctx.metrics["avoidance_distance_m"] = avoid_d;
-  ctx.folder.Log("hunt: " + SetupLabel(setup) + ", " +
-                 FormatDouble(result.real_time_factor()) +
+  ctx.folder.Log("hunt: " + SetupLabel(s) + ", " +
+                 FormatReadable(result.real_time_factor(), 3) +
                  "x real time (video: " + (ctx.video ? "yes" : "no") + ")");
-  if (ctx.params.GetBool("compare.enabled")) {
-    HuntSetup base = setup;
-    const std::vector<ComparisonRow> rows = RunComparison(base);
+}
+
+void RunStudies(RunContext& ctx, const HuntSetup& setup) {
+  const Studies st = StudyParams().Read(ctx.params);
+  const auto path_of = [&](const std::string& f) { return ctx.folder.Path(f); };
+  if (st.compare) {
+    const std::vector<ComparisonRow> rows = RunComparison(setup);
     ctx.folder.WriteText("comparison.md", ComparisonMarkdown(rows));
     ctx.metrics["comparison_runs"] = rows.size();
   }
-  const auto path_of = [&](const std::string& f) { return ctx.folder.Path(f); };
-  if (ctx.params.GetBool("sweep.alphas")) {
+  if (st.alphas) {
     ctx.metrics["alpha_sweep"] =
         RunSweep("alpha_sweep", "Design 2: effect of the look-ahead gains",
                  AlphaVariants(setup), path_of);
   }
-  if (ctx.params.GetBool("sweep.design1")) {
+  if (st.design1) {
     ctx.metrics["waypoint_sweep"] =
         RunSweep("waypoint_sweep", "Design 1: 10, 20 and 50 waypoints",
                  WaypointVariants(setup), path_of);
@@ -96,6 +124,29 @@ void Run(RunContext& ctx) {
   }
 }
 
+void Run(RunContext& ctx) {
+  HuntSetup setup = HuntParams().Read(ctx.params);
+  setup.duration = ctx.duration;
+  setup.seed = ctx.seed;
+  setup.visuals = ctx.video;
+  HuntRun run(setup, ctx.progress);
+  hunt::HuntTrace trace(setup.hunters);
+  run.loop().Log(ctx.folder.Path("hunt.csv"), trace.Columns(),
+                 run.sample_every(), [&](std::vector<double>& row) {
+                   trace.Row(run.world(), run.metrics(),
+                             run.world().sim().step_time(), row);
+                 });
+  if (ctx.video) {
+    RecordHunt(run, ctx.folder.Path("hunt.mp4"),
+               VideoOptionsFromParams(ctx.params));
+  }
+  const RunResult result = run.Run();
+  trace.SavePlots(run.world(),
+                  [&](const std::string& f) { return ctx.folder.Path(f); });
+  PutMetrics(ctx, run, result);
+  RunStudies(ctx, setup);
+}
+
 }  // namespace
 }  // namespace pg
 
@@ -103,9 +154,12 @@ int main(int argc, char** argv) {
   const pg::ExperimentSpec spec{
       "hunt",
       "Cooperative hunting (seed 000): N hunter Crazyflies encircle a static "
-      "or "
-      "moving target Crazyflie on the vertices of a platonic solid; design 1/2 "
-      "references, Hungarian assignment, avoidance, LQR or firmware tracking.",
-      25.0, pg::Declare};
+      "or moving target Crazyflie on the vertices of a platonic solid; "
+      "design 1/2 references, Hungarian assignment, avoidance, LQR or "
+      "firmware tracking.",
+      25.0,
+      pg::Declare,
+      /*declares_shared_blocks=*/true,
+      pg::hunt_exp::ValidateHuntParams};
   return pg::RunExperiment(argc, argv, spec, pg::Run);
 }

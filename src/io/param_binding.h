@@ -168,6 +168,21 @@ class ParamBinding {
         [=](const ParamSet& p, S& s) { set(s, p.GetVector(key)); });
   }
 
+  // a choice held in another form (an enum, or more than one field):
+  // `get(s)` names it (one of `choices`), `set(s, name)` stores it
+  ParamBinding& BindChoice(const std::string& key,
+                           const std::vector<std::string>& choices,
+                           const std::string& help,
+                           std::function<std::string(const S&)> get,
+                           std::function<void(S&, const std::string&)> set) {
+    return Add(
+        key,
+        [=](ParamSet& p, const S& d) {
+          p.AddChoice(key, get(d), choices, help);
+        },
+        [=](const ParamSet& p, S& s) { set(s, p.GetString(key)); });
+  }
+
   // Every parameter of `block` (a shared block) on member `member`; the
   // defaults are those of `member` in the defaults handed to Declare.
   template <class M>
@@ -179,6 +194,25 @@ class ParamBinding {
             declare(p, d.*member);
           },
           [=, read = e.read](const ParamSet& p, S& s) { read(p, s.*member); });
+    }
+    for (const auto& r : block.renamed_) renamed_.push_back(r);
+    return *this;
+  }
+
+  // Every parameter of `block`, a binding of a base class of S (a library's
+  // configuration that S extends); defaults from that part of S.
+  template <class B>
+  requires(std::is_base_of_v<B, S> && !std::is_same_v<B, S>)
+      ParamBinding& IncludeBase(const ParamBinding<B>& block) {
+    for (const auto& e : block.entries_) {
+      Add(
+          e.key,
+          [declare = e.declare](ParamSet& p, const S& d) {
+            declare(p, static_cast<const B&>(d));
+          },
+          [read = e.read](const ParamSet& p, S& s) {
+            read(p, static_cast<B&>(s));
+          });
     }
     for (const auto& r : block.renamed_) renamed_.push_back(r);
     return *this;

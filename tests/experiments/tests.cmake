@@ -41,7 +41,11 @@ set(pg_param_cases
   "cf_sysid|sim.integrator=Euler|unknown parameter 'sim.integrator'"
   "swarm_flight|swarm.mass=0.03|'swarm.mass' is now 'crazyflie.mass_kg'"
   "swarm_flight|formation.speed=0.3|'formation.speed' is now 'formation.speed_m_s'"
-  "swarm_flight|sim.integrator=Euler|unknown parameter 'sim.integrator'")
+  "swarm_flight|sim.integrator=Euler|unknown parameter 'sim.integrator'"
+  "hunt|hunt.l=0.8|'hunt.l' is now 'hunt.l_m'"
+  "hunt|swarm.mass=0.03|'swarm.mass' is now 'crazyflie.mass_kg'"
+  "hunt|avoid.c1=5|'avoid.c1' is now 'avoid.c1_1_s2'"
+  "hunt|log.decimation=2|unknown parameter 'log.decimation'")
 foreach(case ${pg_param_cases})
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 exp)

@@ -85,3 +85,13 @@ if(TARGET swarm_flight)
   set_tests_properties(hostile.swarm_flight.n256 PROPERTIES LABELS hostile
     TIMEOUT 300 PASS_REGULAR_EXPRESSION "FLEW_256")
 endif()
+
+# hunt: an arena whose floor is above its ceiling is refused before the run
+# folder exists, naming both keys
+if(TARGET hunt)
+  add_test(NAME hostile.hunt.arena
+           COMMAND sh -c "rm -rf \"$1\"; \"$0\" --quiet --no-video --out \"$1\" --set arena.z_min_m=1.5 --set arena.z_max_m=1; rc=$?; [ $rc -eq 2 ] && [ ! -e \"$1\" ] && echo REFUSED_BEFORE_FOLDER"
+                   $<TARGET_FILE:hunt> ${CMAKE_BINARY_DIR}/hostile/hunt_extra/arena)
+  set_tests_properties(hostile.hunt.arena PROPERTIES LABELS hostile
+    PASS_REGULAR_EXPRESSION "'arena.z_min_m'.*'arena.z_max_m'.*REFUSED_BEFORE_FOLDER")
+endif()

@@ -28,13 +28,15 @@
 #include <thread>
 #include <vector>
 
-#include "experiments/hunt/hunt_metrics.h"
+#include "experiments/hunt/hunt_world.h"
 
 namespace pg::hunt_exp {
 namespace {
 
 constexpr double kHuntS = 20.0;
 constexpr int kSeeds = 10;
+
+using hunt::HuntSummary;
 
 struct Case {
   HuntSetup setup;
@@ -53,7 +55,7 @@ std::vector<Case> Cases() {
             c.setup.hunters = n;
             c.setup.design = design;
             c.setup.cluster_start = cluster;
-            c.setup.downwash = downwash;
+            c.setup.aero.downwash = downwash;
             c.setup.seed = seed;
             c.setup.visuals = false;
             c.setup.duration = c.setup.hunt_start_s + kHuntS;

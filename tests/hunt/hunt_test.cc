@@ -7,14 +7,14 @@
 #include <cstring>
 #include <filesystem>
 
+#include "controllers/hunting/hunt_decor.h"
 #include "controllers/hunting/platonic.h"
-#include "experiments/hunt/hunt_metrics.h"
-#include "experiments/hunt/hunt_report.h"
-#include "experiments/hunt/hunt_sweeps.h"
-#include "experiments/hunt/hunt_video.h"
+#include "experiments/hunt/hunt_studies.h"
 
 namespace pg::hunt_exp {
 namespace {
+
+using hunt::HuntSummary;
 
 // Seed 000 prints no encirclement time (its figures 21/32 have no readable
 // time axis); we allow 20 s of hunting, several times what design 1 needs.
@@ -99,7 +99,7 @@ TEST(HuntRunTest, RunsAreBitIdenticalWithAndWithoutVideoGeoms) {
   HuntSetup s;
   s.design = 2;
   s.motion = TargetMotion::kCircle;
-  s.downwash = true;
+  s.aero.downwash = true;
   s.duration = 6.0;
   std::vector<double> trace[3];
   for (int r = 0; r < 3; ++r) {
@@ -145,7 +145,7 @@ TEST(HuntVideoTest, DrawsVerticesAndTheEdgesOnceFormed) {
   mjv_defaultScene(&scene);
   mjv_makeScene(run.world().sim().model(), &scene, 100);
   scene.ngeom = 0;
-  DrawHunt(run.world(), true, &scene);
+  hunt::DrawHunt(run.world(), true, &scene);
   EXPECT_EQ(scene.ngeom, 4 + 6);  // vertex markers + tetrahedron edges
   for (int g = 4; g < scene.ngeom; ++g) {
     EXPECT_EQ(scene.geoms[g].type, mjGEOM_CAPSULE);

@@ -4,8 +4,10 @@ pg_add_test(hunting_test
   ${CMAKE_CURRENT_LIST_DIR}/encirclement_test.cc
   ${CMAKE_CURRENT_LIST_DIR}/flocking_test.cc
   ${CMAKE_CURRENT_LIST_DIR}/hungarian_test.cc
+  ${CMAKE_CURRENT_LIST_DIR}/hunt_metrics_test.cc
   ${CMAKE_CURRENT_LIST_DIR}/hunt_planner_test.cc
   ${CMAKE_CURRENT_LIST_DIR}/lookahead_test.cc
+  ${CMAKE_CURRENT_LIST_DIR}/planner_params_test.cc
   ${CMAKE_CURRENT_LIST_DIR}/platonic_test.cc
   ${CMAKE_CURRENT_LIST_DIR}/pursuit_test.cc
   ${CMAKE_CURRENT_LIST_DIR}/simultaneous_test.cc

@@ -1,11 +1,9 @@
-#include "experiments/hunt/hunt_video.h"
+#include "controllers/hunting/hunt_decor.h"
 
-#include <memory>
-
-#include "controllers/crazyflie/crazyflie_mjcf.h"
-
-namespace pg::hunt_exp {
+namespace pg::hunt {
 namespace {
+
+using Vec = Eigen::Vector3d;
 
 mjvGeom* NewGeom(mjvScene* scene) {
   if (scene->ngeom >= scene->maxgeom) return nullptr;
@@ -33,9 +31,9 @@ void AddSegment(mjvScene* scene, const Vec& a, const Vec& b, double width,
 
 }  // namespace
 
-void DrawHunt(const HuntWorld& world, bool formed, mjvScene* scene) {
-  const HuntPlanner& planner = world.script().planner();
-  if (!world.script().hunting()) return;
+void DrawHunt(const HuntView& world, bool formed, mjvScene* scene) {
+  const HuntPlanner& planner = world.planner();
+  if (!world.hunting()) return;
   const int n = world.hunters();
   const std::vector<Vec> vertices = planner.Vertices(world.Position(n));
   static const float kVertex[4] = {1.0f, 0.85f, 0.1f, 0.6f};
@@ -59,29 +57,4 @@ void DrawHunt(const HuntWorld& world, bool formed, mjvScene* scene) {
   }
 }
 
-void RecordHunt(HuntRun& run, const std::string& path,
-                const VideoOptions& options) {
-  const HuntWorld& world = run.world();
-  const HuntMetrics& metrics = run.metrics();
-  const HuntSetup& s = world.setup();
-  auto recorder = std::make_unique<Recorder>(
-      world.sim().model(), path, options,
-      std::vector<CameraView>{
-          CameraView::Free(s.target_x, s.target_y, 0.7 * s.target_z,
-                           2.2 * s.start_radius + 1.5, 60, -25),
-          CameraView::Tracking(cf::DroneName(s.hunters), 2.5 * s.l + 0.8, 135,
-                               -20)},
-      2);
-  recorder->renderer().set_decorator([&world, &metrics](mjvScene* scene) {
-    DrawHunt(world, metrics.formed_now(), scene);
-  });
-  const std::string line1 = std::to_string(s.hunters) + " hunters (" +
-                            hunt::SolidName(world.script().planner().solid()) +
-                            "), red: target";
-  run.loop().Record(std::move(recorder), [&s, &metrics, line1] {
-    return std::vector<std::string>{
-        line1, SetupLabel(s) + (metrics.formed_now() ? "  -- ENCIRCLED" : "")};
-  });
-}
-
-}  // namespace pg::hunt_exp
+}  // namespace pg::hunt

@@ -1,9 +1,16 @@
-#include "experiments/hunt/hunt_metrics.h"
+#include "controllers/hunting/hunt_metrics.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
-namespace pg::hunt_exp {
+namespace pg::hunt {
+
+HuntMetrics::HuntMetrics(const HuntMetricsConfig& config)
+    : config_(config),
+      arrival_(config.hunters, NAN),
+      err_(config.hunters, NAN),
+      monitor_(config.tolerance_m, config.hold_s) {}
 
 void HuntMetrics::StepContacts(int contacts) {
   const bool now = contacts > 0;
@@ -11,39 +18,39 @@ void HuntMetrics::StepContacts(int contacts) {
   touching_ = now;
 }
 
-void HuntMetrics::Sample(const HuntWorld& world, double t) {
+void HuntMetrics::Sample(const HuntView& view, double t) {
   t_ = t;
-  const HuntPlanner& planner = world.script().planner();
-  if (!world.script().hunting()) return;
-  const int n = world.hunters();
-  const Vec target = world.Position(n);
-  const std::vector<Vec> vertices = planner.Vertices(target);
+  const HuntPlanner& planner = view.planner();
+  if (!view.hunting()) return;
+  const int n = view.hunters();
+  const Eigen::Vector3d target = view.Position(n);
+  const std::vector<Eigen::Vector3d> vertices = planner.Vertices(target);
   const std::vector<int>& assign = planner.assignment();
-  const double t_rel = t - world.setup().hunt_start_s;
+  const double t_rel = t - config_.hunt_start_s;
   bool all = true;
   for (int i = 0; i < n; ++i) {
-    err_[i] = (world.Position(i) - vertices[assign[i]]).norm();
-    const bool in = err_[i] <= world.setup().tolerance;
+    err_[i] = (view.Position(i) - vertices[assign[i]]).norm();
+    const bool in = err_[i] <= config_.tolerance_m;
     if (in && std::isnan(arrival_[i])) arrival_[i] = t_rel;
     all = all && in;
   }
   formed_now_ = all;
   monitor_.Update(t_rel, err_);
   for (int i = 0; i < n; ++i) {
-    min_z_ = std::min(min_z_, world.Position(i).z());
+    min_z_ = std::min(min_z_, view.Position(i).z());
     min_ref_z_ = std::min(min_ref_z_, planner.references()[i].p.z());
   }
   cur_min_ = INFINITY;
   for (int i = 0; i <= n; ++i) {
     for (int j = i + 1; j <= n; ++j) {
       cur_min_ =
-          std::min(cur_min_, (world.Position(i) - world.Position(j)).norm());
+          std::min(cur_min_, (view.Position(i) - view.Position(j)).norm());
     }
   }
   min_dist_ = std::min(min_dist_, cur_min_);
 }
 
-HuntSummary HuntMetrics::Summary(const HuntWorld& world) const {
+HuntSummary HuntMetrics::Summary(const HuntView& view) const {
   HuntSummary s;
   s.encircle_time_s = monitor_.encircle_time();
   s.encircled = monitor_.encircled();
@@ -67,7 +74,7 @@ HuntSummary HuntMetrics::Summary(const HuntWorld& world) const {
   s.min_distance_m = std::isinf(min_dist_) ? NAN : min_dist_;
   s.min_hunter_z_m = std::isinf(min_z_) ? NAN : min_z_;
   s.min_reference_z_m = std::isinf(min_ref_z_) ? NAN : min_ref_z_;
-  s.switches = world.script().planner().switches();
+  s.switches = view.planner().switches();
   s.collisions = collisions_;
   s.simulated_s = t_;
   return s;
@@ -94,22 +101,32 @@ nlohmann::json SummaryJson(const HuntSummary& s) {
   return j;
 }
 
-HuntRun::HuntRun(const HuntSetup& setup, bool progress)
-    : world_(setup),
-      metrics_(setup.hunters, setup.tolerance, setup.hold_s),
-      sample_every_(
-          std::max(1, static_cast<int>(std::lround(0.01 / setup.timestep)))),
-      loop_(world_.sim(), {setup.duration, "hunt", progress}) {
-  loop_.Add(
-      [this](Simulation&) { metrics_.StepContacts(world_.DroneContacts()); });
-  loop_.Add([this](Simulation& sim) { metrics_.Sample(world_, sim.time()); },
-            sample_every_);
+namespace {
+
+std::string Fmt(double x, const char* f = "%.2f") {
+  if (std::isnan(x)) return "-";
+  char b[32];
+  std::snprintf(b, sizeof(b), f, x);
+  return b;
 }
 
-HuntSummary RunHunt(const HuntSetup& setup) {
-  HuntRun run(setup);
-  run.Run();
-  return run.Summary();
+}  // namespace
+
+std::vector<std::string> SummaryHeader() {
+  return {"encircled [s]",      "formed at end", "final err mean/max [m]",
+          "arrival spread [s]", "min dist [m]",  "switches",
+          "collisions"};
 }
 
-}  // namespace pg::hunt_exp
+std::vector<std::string> SummaryCells(const HuntSummary& m) {
+  return {Fmt(m.encircle_time_s),
+          m.formed_at_end ? "yes" : "no",
+          Fmt(m.final_error_mean_m, "%.3f") + " / " +
+              Fmt(m.final_error_max_m, "%.3f"),
+          Fmt(m.arrival_spread_s),
+          Fmt(m.min_distance_m, "%.3f"),
+          std::to_string(m.switches),
+          std::to_string(m.collisions)};
+}
+
+}  // namespace pg::hunt
