@@ -39,6 +39,7 @@ class Formation {
   // floor grid do not cross.
   const std::vector<int>& slots() const { return slot_; }
   double radius() const { return radius_; }
+  const FormationSpec& spec() const { return spec_; }
 
  private:
   Vec3 Slot(int k, double tau) const;

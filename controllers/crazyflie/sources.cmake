@@ -10,6 +10,7 @@ list(APPEND PG_CONTROLLER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/firmware.cc
   ${CMAKE_CURRENT_LIST_DIR}/flight_controller.cc
   ${CMAKE_CURRENT_LIST_DIR}/formation.cc
+  ${CMAKE_CURRENT_LIST_DIR}/formation_script.cc
   ${CMAKE_CURRENT_LIST_DIR}/identify.cc
   ${CMAKE_CURRENT_LIST_DIR}/mixer.cc
   ${CMAKE_CURRENT_LIST_DIR}/onboard_commander.cc

@@ -1,5 +1,6 @@
 #include "controllers/crazyflie/swarm_builder.h"
 
+#include <cmath>
 #include <string>
 
 #include "controllers/crazyflie/accelerometers.h"
@@ -16,6 +17,27 @@ void MakeLean(SwarmConfig& sc, bool visuals) {
   sc.rotor_actuators = false;
   sc.accelerometers = false;
   sc.explicit_contacts = true;
+}
+
+SwarmSpec LeanFirmwareSwarm(const std::string& name,
+                            std::vector<DroneSpec> drones, double mass_kg,
+                            double timestep_s, bool visuals) {
+  SwarmSpec spec;
+  spec.name = name;
+  spec.model.drones = std::move(drones);
+  spec.model.mass = mass_kg;
+  spec.model.timestep = timestep_s;
+  spec.model.visuals = visuals;
+  spec.plant = PlantKind::kLean;
+  spec.firmware.period_s = timestep_s;
+  return spec;
+}
+
+std::array<double, 4> WheelColour(int i, int n) {
+  const double hue = static_cast<double>(i) / n;
+  return {0.5 + 0.5 * std::cos(6.2832 * hue),
+          0.5 + 0.5 * std::cos(6.2832 * (hue - 1.0 / 3)),
+          0.5 + 0.5 * std::cos(6.2832 * (hue - 2.0 / 3)), 1.0};
 }
 
 Swarm::Swarm(const SwarmSpec& spec)

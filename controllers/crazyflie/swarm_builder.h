@@ -55,6 +55,18 @@ struct SwarmSpec {
 // Sets the lean switches on `sc`; `visuals` keeps the render-only geoms.
 void MakeLean(SwarmConfig& sc, bool visuals);
 
+// The common scene: firmware drones at `drones` (poses, colours) on the
+// lean plant, each `mass_kg`, stepped at `timestep_s` (also the firmware's
+// period, which it must divide into the 1 ms tick); `visuals` keeps the
+// render-only geoms. Positioning, radio, aero and seed keep their defaults.
+SwarmSpec LeanFirmwareSwarm(const std::string& name,
+                            std::vector<DroneSpec> drones, double mass_kg,
+                            double timestep_s, bool visuals);
+
+// LED colour i of n around a colour wheel (RGBA, 0..1), so that drones can
+// be told apart in a video.
+std::array<double, 4> WheelColour(int i, int n);
+
 class Swarm {
  public:
   // Builds everything but does not start: controllers added to sim() before

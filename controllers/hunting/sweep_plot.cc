@@ -3,6 +3,8 @@
 #include <cmath>
 #include <iterator>
 
+#include "src/io/csv_log.h"
+
 namespace pg::hunt {
 namespace {
 
@@ -22,6 +24,44 @@ void AddPathLength(const PlotSeries3& h, double& length) {
 std::string Colour(size_t v) { return kColours[v % std::size(kColours)]; }
 
 }  // namespace
+
+std::vector<PlannerVariant> AlphaSweep(double alpha) {
+  std::vector<PlannerVariant> out;
+  for (const double a : {0.03, alpha, 0.3}) {
+    out.push_back(
+        {"alpha1 = alpha2 = " + FormatDouble(a), [a](HuntPlannerConfig& c) {
+           c.design = 2;
+           c.alphas.alpha1 = a;
+           c.alphas.alpha2 = a;
+         }});
+  }
+  return out;
+}
+
+std::vector<PlannerVariant> WaypointSweep() {
+  std::vector<PlannerVariant> out;
+  for (const int n : {10, 20, 50}) {
+    out.push_back({FormatDouble(n) + " waypoints", [n](HuntPlannerConfig& c) {
+                     c.design = 1;
+                     c.improvement = false;
+                     c.waypoints = n;
+                   }});
+  }
+  return out;
+}
+
+std::vector<PlannerVariant> LookaheadSweep() {
+  std::vector<PlannerVariant> out;
+  for (const double l : {0.05, 0.15, 0.30}) {
+    out.push_back({"look-ahead " + FormatDouble(100 * l) + " cm",
+                   [l](HuntPlannerConfig& c) {
+                     c.design = 1;
+                     c.improvement = false;
+                     c.lookahead_m = l;
+                   }});
+  }
+  return out;
+}
 
 SweepPlot::SweepPlot(std::string title)
     : err_{title, "t [s]", "mean vertex error [m]", {}},

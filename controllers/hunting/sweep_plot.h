@@ -1,4 +1,5 @@
-// A parameter sweep of the hunt drawn and scored, variant by variant: the
+// Parameter sweeps of the hunt planner, and a sweep drawn and scored
+// variant by variant (SweepPlot): the
 // mean vertex error over time (log scale) and every hunter's path while
 // hunting (3D, one colour per variant, clipped where a hunter is farther
 // than a radius from the target), and per variant its label, encirclement
@@ -16,6 +17,20 @@
 #include "src/io/plot.h"
 
 namespace pg::hunt {
+
+// A member of a sweep of the planner's parameters: its label and what it
+// changes in the configuration.
+struct PlannerVariant {
+  std::string label;
+  std::function<void(HuntPlannerConfig&)> apply;
+};
+// design 2 with alpha1 = alpha2 = 0.03, `alpha` (the default) and 0.3 (the
+// seed: "effect of increasing the alphas")
+std::vector<PlannerVariant> AlphaSweep(double alpha);
+// design 1 with 10, 20 and 50 arc waypoints (seed figure 16)
+std::vector<PlannerVariant> WaypointSweep();
+// design 1 with a 5, 15 and 30 cm pure-pursuit look-ahead (seed figure 19)
+std::vector<PlannerVariant> LookaheadSweep();
 
 class SweepPlot {
  public:

@@ -2,28 +2,7 @@
 
 #include <sstream>
 
-#include "controllers/hunting/sweep_plot.h"
-#include "src/io/csv_log.h"
-
 namespace pg::hunt_exp {
-namespace {
-
-std::vector<SweepVariant> Family(
-    const HuntSetup& base, const std::vector<double>& values,
-    const std::function<std::string(double)>& label,
-    const std::function<void(HuntSetup&, double)>& set) {
-  std::vector<SweepVariant> out;
-  for (const double v : values) {
-    HuntSetup s = base;
-    s.visuals = false;  // no video in a sweep
-    set(s, v);
-    out.push_back({label(v), s});
-  }
-  return out;
-}
-
-}  // namespace
-
 std::vector<ComparisonRow> RunComparison(const HuntSetup& base) {
   std::vector<ComparisonRow> rows;
   // from the ring nobody comes near anybody, so avoidance and downwash
@@ -77,47 +56,17 @@ std::string ComparisonMarkdown(const std::vector<ComparisonRow>& rows) {
   return o.str();
 }
 
-std::vector<SweepVariant> AlphaVariants(const HuntSetup& base) {
-  return Family(
-      base, {0.03, base.alphas.alpha1, 0.3},
-      [](double a) { return "alpha1 = alpha2 = " + FormatDouble(a); },
-      [](HuntSetup& s, double a) {
-        s.design = 2;
-        s.alphas.alpha1 = a;
-        s.alphas.alpha2 = a;
-      });
-}
-
-std::vector<SweepVariant> WaypointVariants(const HuntSetup& base) {
-  return Family(
-      base, {10, 20, 50},
-      [](double n) { return FormatDouble(n) + " waypoints"; },
-      [](HuntSetup& s, double n) {
-        s.design = 1;
-        s.improvement = false;
-        s.waypoints = static_cast<int>(n);
-      });
-}
-
-std::vector<SweepVariant> LookaheadVariants(const HuntSetup& base) {
-  return Family(
-      base, {0.05, 0.15, 0.30},
-      [](double l) { return "look-ahead " + FormatDouble(100 * l) + " cm"; },
-      [](HuntSetup& s, double l) {
-        s.design = 1;
-        s.improvement = false;
-        s.lookahead_m = l;
-      });
-}
-
 nlohmann::json RunSweep(
-    const std::string& name, const std::string& title,
-    const std::vector<SweepVariant>& variants,
+    const std::string& name, const std::string& title, const HuntSetup& base,
+    const std::vector<hunt::PlannerVariant>& variants,
     const std::function<std::string(const std::string&)>& path_of) {
   hunt::SweepPlot plot(title);
-  for (const SweepVariant& v : variants) {
-    HuntRun run(v.setup);
-    plot.Begin(v.label, v.setup.hunters, 2.0 * v.setup.start_radius);
+  for (const hunt::PlannerVariant& v : variants) {
+    HuntSetup s = base;
+    s.visuals = false;  // no video in a sweep
+    v.apply(s);
+    HuntRun run(s);
+    plot.Begin(v.label, s.hunters, 2.0 * s.start_radius);
     run.OnSample([&](Simulation& sim) {
       plot.Sample(sim.time(), run.metrics().errors(), run.world());
     });

@@ -1,8 +1,7 @@
 // The hunt's studies beyond its one run, each a family of full runs on the
 // plant without video: the comparison grid (design x target motion x
-// avoidance x downwash x start), design 2's gains (seed: "effect of
-// increasing the alphas"), design 1's waypoint count (seed figure 16: 10,
-// 20, 50) and its pure-pursuit look-ahead (seed figure 19: 5, 15, 30 cm).
+// avoidance x downwash x start) and the planner's parameter sweeps
+// (controllers/hunting/sweep_plot.h).
 #ifndef PG_EXPERIMENTS_HUNT_HUNT_STUDIES_H_
 #define PG_EXPERIMENTS_HUNT_HUNT_STUDIES_H_
 
@@ -11,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "controllers/hunting/sweep_plot.h"
 #include "experiments/hunt/hunt_world.h"
 
 namespace pg::hunt_exp {
@@ -27,21 +27,13 @@ std::vector<ComparisonRow> RunComparison(const HuntSetup& base);
 // Markdown table of the grid.
 std::string ComparisonMarkdown(const std::vector<ComparisonRow>& rows);
 
-// One member of a sweep: its label and the setup it flies.
-struct SweepVariant {
-  std::string label;
-  HuntSetup setup;
-};
-std::vector<SweepVariant> AlphaVariants(const HuntSetup& base);
-std::vector<SweepVariant> WaypointVariants(const HuntSetup& base);
-std::vector<SweepVariant> LookaheadVariants(const HuntSetup& base);
-
-// Flies every variant, writes plots/<name>_error.png and
-// plots/<name>_3d.png through `path_of` (hunt::SweepPlot, paths clipped at
-// twice the start radius) and returns the per-variant results.
+// Flies every variant of `base` (hunt::AlphaSweep, ...), writes
+// plots/<name>_error.png and plots/<name>_3d.png through `path_of`
+// (hunt::SweepPlot, paths clipped at twice the start radius) and returns
+// the per-variant results.
 nlohmann::json RunSweep(
-    const std::string& name, const std::string& title,
-    const std::vector<SweepVariant>& variants,
+    const std::string& name, const std::string& title, const HuntSetup& base,
+    const std::vector<hunt::PlannerVariant>& variants,
     const std::function<std::string(const std::string&)>& path_of);
 
 }  // namespace pg::hunt_exp

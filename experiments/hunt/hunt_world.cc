@@ -107,27 +107,22 @@ void HuntScript::Compute(const mjModel*, mjData* d) {
 
 HuntWorld::HuntWorld(const HuntSetup& setup) : setup_(setup) {
   const int n = setup.hunters;
-  cf::SwarmSpec spec;
-  spec.name = "hunt";
-  spec.model.mass = setup.plant.mass_kg;
-  spec.model.timestep = setup.timestep;
-  spec.model.visuals = setup.visuals;  // render-only geoms for the video
-  spec.plant = cf::PlantKind::kLean;
+  std::vector<cf::DroneSpec> drones(n + 1);
   for (int i = 0; i <= n; ++i) {
-    cf::DroneSpec d;
     const Vec start = i < n ? HunterStart(setup, i) : TargetPoint(setup, 0.0);
-    d.pos = {start.x(), start.y(), cf::kRestHeight};
+    drones[i].pos = {start.x(), start.y(), cf::kRestHeight};
     // hunters blue to green, the target red (the seed's LED ring deck)
     const double f = n > 1 ? static_cast<double>(i) / (n - 1) : 0.0;
-    d.led_rgba =
+    drones[i].led_rgba =
         i < n ? std::array<double, 4>{0.1, 0.3 + 0.6 * f, 1.0 - 0.6 * f, 1.0}
               : std::array<double, 4>{1.0, 0.05, 0.05, 1.0};
-    spec.model.drones.push_back(d);
   }
-  spec.firmware.period_s = setup.timestep;
+  // render-only geoms for the video
+  cf::SwarmSpec spec = cf::LeanFirmwareSwarm(
+      "hunt", drones, setup.plant.mass_kg, setup.timestep, setup.visuals);
   spec.firmware.positioning = setup.positioning;
   spec.seed = setup.seed;
-  spec.aero.downwash = setup.aero.downwash;
+  spec.aero = setup.aero;
   swarm_ = std::make_unique<cf::Swarm>(spec);
   // host script first, then the firmware of every drone
   script_ = std::make_shared<HuntScript>(setup_, swarm_->firmwares());

@@ -112,15 +112,15 @@ void RunStudies(RunContext& ctx, const HuntSetup& setup) {
   if (st.alphas) {
     ctx.metrics["alpha_sweep"] =
         RunSweep("alpha_sweep", "Design 2: effect of the look-ahead gains",
-                 AlphaVariants(setup), path_of);
+                 setup, hunt::AlphaSweep(setup.alphas.alpha1), path_of);
   }
   if (st.design1) {
     ctx.metrics["waypoint_sweep"] =
-        RunSweep("waypoint_sweep", "Design 1: 10, 20 and 50 waypoints",
-                 WaypointVariants(setup), path_of);
+        RunSweep("waypoint_sweep", "Design 1: 10, 20 and 50 waypoints", setup,
+                 hunt::WaypointSweep(), path_of);
     ctx.metrics["lookahead_sweep"] =
-        RunSweep("lookahead_sweep", "Design 1: pure-pursuit look-ahead",
-                 LookaheadVariants(setup), path_of);
+        RunSweep("lookahead_sweep", "Design 1: pure-pursuit look-ahead", setup,
+                 hunt::LookaheadSweep(), path_of);
   }
 }
 

@@ -37,15 +37,15 @@ void RecordVideo(RunContext& ctx, SwarmFlight& flight, RunLoop& loop) {
 
 void Run(RunContext& ctx) {
   SwarmSetup setup = SwarmParams().Read(ctx.params);
-  setup.duration = ctx.duration;
+  setup.schedule.duration_s = ctx.duration;
   setup.seed = ctx.seed;
   setup.visuals = ctx.video;
   SwarmFlight flight(setup);
-  const SwarmScript& script = flight.script();
+  const cf::FormationScript& script = flight.script();
   cf::SwarmMetrics m(
       flight.swarm(),
       [&script](int i, double t) { return script.Reference(i, t); },
-      setup.takeoff_s);
+      setup.schedule.takeoff_s);
   RunLoop loop(flight.sim(), {ctx.duration, "swarm_flight", ctx.progress});
   loop.Add([&](Simulation&) { m.Contacts(); });
   loop.Log(ctx.folder.Path("swarm.csv"), m.Columns(),

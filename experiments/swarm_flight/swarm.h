@@ -1,7 +1,7 @@
 // A Crazyflie swarm flight: the swarm (controllers/crazyflie/swarm_builder.h)
-// and a host script (the cflib side) that commands take-off, the
-// formation (controllers/crazyflie/formation.h) and landing through each
-// drone's commander at the radio rate.
+// and the host script (controllers/crazyflie/formation_script.h) that
+// commands take-off, the formation and landing through each drone's
+// commander at the radio rate.
 #ifndef PG_EXPERIMENTS_SWARM_FLIGHT_SWARM_H_
 #define PG_EXPERIMENTS_SWARM_FLIGHT_SWARM_H_
 
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "controllers/crazyflie/formation.h"
+#include "controllers/crazyflie/formation_script.h"
 #include "controllers/crazyflie/param_blocks.h"
 #include "controllers/crazyflie/swarm_builder.h"
 #include "src/io/shared_params.h"
@@ -21,12 +22,9 @@ using cf::Vec3;
 
 struct SwarmSetup {
   FormationSpec formation;  // its n is the drone count
-  cf::PlantParams plant;    // only the mass is offered
-  SimParams sim;            // only the step: the firmware's 1 kHz tick
-  double takeoff_s = 2.0;   // take-off duration
-  double move_s = 0.0;      // floor-to-formation transfer (0: automatic)
-  double land_s = 2.5;      // landing duration
-  double duration = 14.0;   // whole run, s
+  cf::FormationSchedule schedule;
+  cf::PlantParams plant;  // only the mass is offered
+  SimParams sim;          // only the step: the firmware's 1 kHz tick
   cf::PositioningConfig positioning;
   cf::RadioConfig radio;
   cf::AeroSwitches aero;
@@ -34,9 +32,6 @@ struct SwarmSetup {
   // bit for bit without them
   bool visuals = true;
   std::uint64_t seed = 1;
-
-  double formation_start() const { return takeoff_s + 0.5 + move_s; }
-  double land_start() const { return duration - land_s - 0.5; }
 };
 
 // swarm.*, formation.*, schedule.*, radio.* and the shared blocks the
@@ -46,27 +41,9 @@ ParamBinding<SwarmSetup> SwarmParams();
 // naming the key; RunExperiment calls it before the run folder exists)
 void ValidateSwarmParams(const ParamSet& p);
 
-// The cflib-side script as a controller at the radio period (10 ms): its
-// state is the phase it has commanded; it writes no ctrl.
-class SwarmScript : public Controller {
- public:
-  SwarmScript(const SwarmSetup& setup, const Formation& formation,
-              std::vector<cf::CrazyflieFirmware*> drones);
-  std::string name() const override { return "swarm_script"; }
-  double period() const override { return 0.01; }
-  void Bind(const mjModel*) override {}
-  void Reset(const mjModel*, const mjData*) override { phase_ = 0; }
-  void Compute(const mjModel* m, mjData* d) override;
-  // set-point of drone i at time t (NaN outside the formation phase)
-  Vec3 Reference(int i, double t) const;
-
- private:
-  SwarmSetup setup_;
-  const Formation& formation_;
-  std::vector<cf::CrazyflieFirmware*> drones_;
-  int phase_ = 0;
-};
-
+// The swarm on the lean plant, drones on the floor grid in a colour wheel,
+// and the formation script (the transfer time resolved) ahead of the
+// firmware.
 class SwarmFlight {
  public:
   explicit SwarmFlight(const SwarmSetup& setup);
@@ -76,13 +53,13 @@ class SwarmFlight {
   int n() const { return swarm_->n(); }
   const SwarmSetup& setup() const { return setup_; }
   const Formation& formation() const { return formation_; }
-  const SwarmScript& script() const { return *script_; }
+  const cf::FormationScript& script() const { return *script_; }
 
  private:
   SwarmSetup setup_;
   Formation formation_;
   std::unique_ptr<cf::Swarm> swarm_;
-  std::shared_ptr<SwarmScript> script_;
+  std::shared_ptr<cf::FormationScript> script_;
 };
 
 }  // namespace pg

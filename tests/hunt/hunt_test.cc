@@ -175,16 +175,19 @@ TEST(HuntReportTest, ComparisonTableHasOneLinePerRow) {
 TEST(HuntSweepTest, LongerLookAheadCutsCorners) {
   HuntSetup base;
   base.duration = 12.0;  // design 1 encircles within 6 s of hunting
-  const std::vector<SweepVariant> variants = LookaheadVariants(base);
+  const std::vector<hunt::PlannerVariant> variants = hunt::LookaheadSweep();
   ASSERT_EQ(variants.size(), 3u);
-  EXPECT_EQ(variants[0].setup.lookahead_m, 0.05);
-  EXPECT_EQ(variants[2].setup.lookahead_m, 0.30);
+  HuntSetup first = base, last = base;
+  variants[0].apply(first);
+  variants[2].apply(last);
+  EXPECT_EQ(first.lookahead_m, 0.05);
+  EXPECT_EQ(last.lookahead_m, 0.30);
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / "pg_hunt_sweep_test";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "plots");
   const nlohmann::json out =
-      RunSweep("lookahead", "look-ahead", variants,
+      RunSweep("lookahead", "look-ahead", base, variants,
                [&](const std::string& f) { return (dir / f).string(); });
   ASSERT_EQ(out.size(), 3u);
   for (const auto& r : out) {

@@ -29,19 +29,19 @@ TEST(FormationTest, SafeRadiusKeepsNeighboursApart) {
 TEST(SwarmFlightTest, RingIsTrackedWithThePositionLoopLag) {
   SwarmSetup setup;
   setup.formation.n = 4;
-  setup.duration = 14.0;
+  setup.schedule.duration_s = 14.0;
   setup.positioning.noise = false;
   SwarmFlight flight(setup);
   Simulation& sim = flight.sim();
-  const SwarmScript& script = flight.script();
+  const cf::FormationScript& script = flight.script();
   double err_sum = 0;
   int err_n = 0, contacts = 0;
-  const double t_steady = flight.setup().formation_start() + 3.0;
-  while (sim.time() < setup.duration - 1e-9) {
+  const double t_steady = flight.setup().schedule.formation_start() + 3.0;
+  while (sim.time() < setup.schedule.duration_s - 1e-9) {
     sim.Step();
     contacts += flight.swarm().DroneContacts();
     const double t = sim.time();
-    if (t > t_steady && t < flight.setup().land_start() &&
+    if (t > t_steady && t < flight.setup().schedule.land_start() &&
         sim.tick() % 10 == 0) {
       for (int i = 0; i < 4; ++i) {
         const Vec3 ref = script.Reference(i, t);

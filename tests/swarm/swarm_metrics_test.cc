@@ -75,6 +75,33 @@ TEST(SwarmMetricsTest, NoSeparationBeforeTheDronesAreAirborne) {
   EXPECT_TRUE(std::isnan(j["tracking_rmse_m"].get<double>()));
 }
 
+// four drones on the 0.6 m floor grid, a 3 m ring: drone (0.3, 0.3) takes
+// slot 0 at (3, 0) (bearing order), the same distance for all by symmetry,
+// flown at 0.5 m/s
+TEST(FormationScriptTest, TransferTimeIsTheLongestPathAtHalfAMetrePerSecond) {
+  FormationSpec spec;
+  spec.radius = 3.0;
+  const Formation f(spec);
+  cf::FormationSchedule s;
+  EXPECT_NEAR(cf::TransferTime(s, f), std::hypot(2.7, 0.3) / 0.5, 1e-12);
+  spec.radius = 0.6;  // a short path: at least 2 s
+  EXPECT_EQ(cf::TransferTime(s, Formation(spec)), 2.0);
+  s.move_s = 7.0;  // given: kept
+  EXPECT_EQ(cf::TransferTime(s, f), 7.0);
+}
+
+TEST(SwarmBuilderTest, WheelColoursStartRedAndStayInRange) {
+  const auto c0 = cf::WheelColour(0, 3);
+  EXPECT_NEAR(c0[0], 1.0, 1e-12);  // hue 0: cos 0 = 1
+  EXPECT_NEAR(c0[1], 0.25, 1e-4);  // cos(-2 pi / 3) = -1/2 (6.2832 ~ 2 pi)
+  for (int i = 0; i < 16; ++i) {
+    for (double v : cf::WheelColour(i, 16)) {
+      EXPECT_GE(v, 0.0);
+      EXPECT_LE(v, 1.0);
+    }
+  }
+}
+
 TEST(SwarmParamsTest, DefaultsUnitsAndRenamedKeys) {
   ParamSet p;
   SwarmParams().Declare(p);
