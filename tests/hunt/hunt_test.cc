@@ -7,14 +7,14 @@
 #include <cstring>
 #include <filesystem>
 
+#include "controllers/hunting/hunt_decor.h"
 #include "controllers/hunting/platonic.h"
-#include "experiments/hunt/hunt_metrics.h"
-#include "experiments/hunt/hunt_report.h"
-#include "experiments/hunt/hunt_sweeps.h"
-#include "experiments/hunt/hunt_video.h"
+#include "experiments/hunt/hunt_studies.h"
 
 namespace pg::hunt_exp {
 namespace {
+
+using hunt::HuntSummary;
 
 // Seed 000 prints no encirclement time (its figures 21/32 have no readable
 // time axis); we allow 20 s of hunting, several times what design 1 needs.
@@ -99,7 +99,7 @@ TEST(HuntRunTest, RunsAreBitIdenticalWithAndWithoutVideoGeoms) {
   HuntSetup s;
   s.design = 2;
   s.motion = TargetMotion::kCircle;
-  s.downwash = true;
+  s.aero.downwash = true;
   s.duration = 6.0;
   std::vector<double> trace[3];
   for (int r = 0; r < 3; ++r) {
@@ -145,7 +145,7 @@ TEST(HuntVideoTest, DrawsVerticesAndTheEdgesOnceFormed) {
   mjv_defaultScene(&scene);
   mjv_makeScene(run.world().sim().model(), &scene, 100);
   scene.ngeom = 0;
-  DrawHunt(run.world(), true, &scene);
+  hunt::DrawHunt(run.world(), true, &scene);
   EXPECT_EQ(scene.ngeom, 4 + 6);  // vertex markers + tetrahedron edges
   for (int g = 4; g < scene.ngeom; ++g) {
     EXPECT_EQ(scene.geoms[g].type, mjGEOM_CAPSULE);
@@ -175,16 +175,19 @@ TEST(HuntReportTest, ComparisonTableHasOneLinePerRow) {
 TEST(HuntSweepTest, LongerLookAheadCutsCorners) {
   HuntSetup base;
   base.duration = 12.0;  // design 1 encircles within 6 s of hunting
-  const std::vector<SweepVariant> variants = LookaheadVariants(base);
+  const std::vector<hunt::PlannerVariant> variants = hunt::LookaheadSweep();
   ASSERT_EQ(variants.size(), 3u);
-  EXPECT_EQ(variants[0].setup.lookahead_m, 0.05);
-  EXPECT_EQ(variants[2].setup.lookahead_m, 0.30);
+  HuntSetup first = base, last = base;
+  variants[0].apply(first);
+  variants[2].apply(last);
+  EXPECT_EQ(first.lookahead_m, 0.05);
+  EXPECT_EQ(last.lookahead_m, 0.30);
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / "pg_hunt_sweep_test";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "plots");
   const nlohmann::json out =
-      RunSweep("lookahead", "look-ahead", variants,
+      RunSweep("lookahead", "look-ahead", base, variants,
                [&](const std::string& f) { return (dir / f).string(); });
   ASSERT_EQ(out.size(), 3u);
   for (const auto& r : out) {
