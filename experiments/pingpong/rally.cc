@@ -8,10 +8,9 @@
 #include "controllers/arm/computed_torque.h"
 #include "controllers/arm/pd_controller.h"
 #include "controllers/ball/ball_aerodynamics.h"
-#include "src/io/interrupt.h"
 #include "src/render/frames.h"
+#include "src/run/run_loop.h"
 #include "src/sim/error.h"
-#include "src/sim/fault_injection.h"
 #include "src/sim/model.h"
 #include "src/sim/random.h"
 #include "src/sim/simulation.h"
@@ -72,7 +71,7 @@ PingpongRig::PingpongRig(const PingpongSetup& setup, GlBackend backend,
     : setup_(setup),
       model_([&] {
         auto m = CopyModel(LoadModelFile(MjcfPath("pingpong_arm.xml")).get());
-        m->opt.timestep = setup.timestep;
+        m->opt.timestep = setup.sim.timestep_s;
         return ModelPtr(m);
       }()),
       kin_(model_) {
@@ -164,212 +163,286 @@ ThrowClass PingpongRig::Classify(const ThrowSpec& spec, double* reach_error) {
   return at_t1.in_time ? ThrowClass::kReachable : ThrowClass::kLate;
 }
 
-ThrowResult PingpongRig::RunThrow(const ThrowSpec& spec, std::uint64_t seed,
-                                  PingpongVideo* video, double t_offset) {
-  const mjModel* m = model_.get();
-  const PingpongSetup& s = setup_;
-  ThrowResult r;
-  r.spec = spec;
+// One throw on the run loop: the physics bookkeeping after every step, the
+// tracking error at 1 ms, the arm log, a camera frame when one is due, the
+// video; in that order after each step.
+class ThrowRunner {
+ public:
+  ThrowRunner(PingpongRig& rig, const ThrowSpec& spec, std::uint64_t seed,
+              PingpongVideo* video, double t_offset, const ThrowLog& log);
+  ThrowResult Run();
 
+ private:
+  void Launch();
+  void Physics(const Simulation& sim);
+  void TrackingError(const Simulation& sim);
+  void LogArm(const Simulation& sim);
+  void Camera(Simulation& sim);
+  FrameRecord Detect(const Simulation& sim, const VisionDetection& det,
+                     bool before_arm);
+  void Predict(bool plan_due, FrameRecord& f);
+  void Plan(double t, size_t next);
+  void Video(Simulation& sim);
+
+  PingpongRig& rig_;
+  const PingpongSetup& s_;
+  const mjModel* m_;
+  ThrowSpec spec_;
+  PingpongVideo* video_;
+  double t_offset_;
+  ThrowLog log_;
+  ThrowResult r_;
+  BallFlightModel truth_model_;
+  arm::HitPlanner planner_;
+  Simulation sim_;
+  const arm::ArmModel& arm_;
+  std::shared_ptr<arm::JointController> controller_;
+  VisionPipeline vision_;
+  SeedEstimatorOptions seed_opts_;  // the seed's K_m from the belief's C_D
+  RandomStreams streams_;
+  Rng& noise_;
+  FrameClock camera_clock_;
+  PredictionTarget target_;
+  double r_ball_;
+  cv::Mat overlay_view_;
+  std::vector<cv::Point2d> path_px_, hit_px_;
+  bool contact_was_ = false, out_done_ = false, dist_done_ = false;
+  double min_dist_ = INFINITY;
+  Vec3d ball_{}, paddle_{};  // after the current step
+};
+
+ThrowRunner::ThrowRunner(PingpongRig& rig, const ThrowSpec& spec,
+                         std::uint64_t seed, PingpongVideo* video,
+                         double t_offset, const ThrowLog& log)
+    : rig_(rig),
+      s_(rig.setup_),
+      m_(rig.model_.get()),
+      spec_(spec),
+      video_(video),
+      t_offset_(t_offset),
+      log_(log),
+      truth_model_(TrueFlightModel(s_, spec)),
+      planner_(rig.kin_, PlannerFor(s_)),
+      sim_(rig.model_),
+      arm_(rig.kin_.arm()),
+      vision_(rig.cams_, rig.VisionOptions(spec)),
+      streams_(seed),
+      noise_(streams_.Get("camera_noise_" + std::to_string(spec.index))),
+      camera_clock_(s_.cam_fps),
+      target_(planner_.Target()),
+      r_ball_(m_->geom_size[3 * rig.ball_geom_]) {
+  r_.spec = spec;
   // the truth the predictions are judged against: the free flight
-  const BallFlightModel truth_model = TrueFlightModel(s, spec);
-  arm::HitPlanner planner(kin_, PlannerFor(s));
-  if (auto c = FlightCrossingX(truth_model, spec.start, planner.plane_x())) {
-    r.crosses = true;
-    r.truth_cross = *c;
-    r.truth_path = IntegrateBallFlight(truth_model, spec.start, c->t, 0.005);
+  if (auto c = FlightCrossingX(truth_model_, spec.start, planner_.plane_x())) {
+    r_.crosses = true;
+    r_.truth_cross = *c;
+    r_.truth_path = IntegrateBallFlight(truth_model_, spec.start, c->t, 0.005);
   }
-  double t_stop = s.throw_duration;
-  if (s.stop_after_crossing > 0 && r.crosses) {
-    t_stop = std::min(t_stop, r.truth_cross.t + s.stop_after_crossing);
+  const BallFlightModel belief = EstimatorModel(s_);
+  seed_opts_.drag_constant = DragConstant(belief.aero, belief.mass);
+}
+
+// arm at the ready pose holding it, ball launched
+void ThrowRunner::Launch() {
+  mjData* d = sim_.data();
+  mj_resetDataKeyframe(m_, d, rig_.key_ready_);
+  const arm::ArmVector q_ready = arm_.Position(d);
+  r_.kind = rig_.Classify(spec_, &r_.reach_error);
+  controller_ = MakeController(
+      s_.design, std::make_shared<arm::ConstantReference>(q_ready));
+  sim_.AddController(controller_);
+  sim_.AddForceModel(std::make_shared<BallAerodynamics>("ball", spec_.aero));
+  sim_.Start();
+  sim_.Reset(rig_.key_ready_);
+  SetFreeState(m_, d, rig_.ball_, spec_.start.pos, {1, 0, 0, 0},
+               spec_.start.vel, spec_.spin);
+  mj_forward(m_, d);
+}
+
+ThrowResult ThrowRunner::Run() {
+  Launch();
+  double t_stop = s_.throw_duration;
+  if (s_.stop_after_crossing > 0 && r_.crosses) {
+    t_stop = std::min(t_stop, r_.truth_cross.t + s_.stop_after_crossing);
   }
-
-  // simulation: arm at the ready pose holding it, ball launched
-  Simulation sim(model_);
-  const arm::ArmModel& arm = kin_.arm();
-  mjData* d = sim.data();
-  mj_resetDataKeyframe(m, d, key_ready_);
-  const arm::ArmVector q_ready = arm.Position(d);
-  r.kind = Classify(spec, &r.reach_error);
-  auto controller = MakeController(
-      s.design, std::make_shared<arm::ConstantReference>(q_ready));
-  sim.AddController(controller);
-  sim.AddForceModel(std::make_shared<BallAerodynamics>("ball", spec.aero));
-  if (s.debug_nan_at >= 0) {
-    sim.AddForceModel(std::make_shared<NanForceInjection>(s.debug_nan_at));
+  RunLoop loop(sim_, {t_stop, "pingpong throw", false});
+  loop.Add([this](Simulation& sim) { Physics(sim); });
+  loop.Add([this](Simulation& sim) { TrackingError(sim); }, 2);
+  loop.Add([this](Simulation& sim) { LogArm(sim); }, s_.log.decimation);
+  loop.Add([this](Simulation& sim) { Camera(sim); });
+  if (video_) loop.Add([this](Simulation& sim) { Video(sim); });
+  try {
+    r_.interrupted = loop.Run().interrupted;
+  } catch (const DivergenceError&) {  // keep what ran; the caller rethrows
+    r_.diverged = std::current_exception();
   }
-  sim.Start();
-  sim.Reset(key_ready_);
-  SetFreeState(m, d, ball_, spec.start.pos, {1, 0, 0, 0}, spec.start.vel,
-               spec.spin);
-  mj_forward(m, d);
+  r_.t_end = sim_.step_time();
+  r_.min_distance = min_dist_;
+  r_.saturated_ticks = controller_->saturated_ticks();
+  return std::move(r_);
+}
 
-  VisionPipeline vision(cams_, VisionOptions(spec));
-  const PinholeCamera& cam = cams_[0];
-  SeedEstimatorOptions seed_opts;  // the seed's K_m from the belief's C_D
-  const BallFlightModel belief = EstimatorModel(s);
-  seed_opts.drag_constant = DragConstant(belief.aero, belief.mass);
-  RandomStreams streams(seed);
-  Rng& noise = streams.Get("camera_noise_" + std::to_string(spec.index));
-  FrameClock camera_clock(s.cam_fps);
-  const PredictionTarget target = planner.Target();
-  const double plan_times[2] = {s.predict_t1, s.predict_t2};
-  const double r_ball = m->geom_size[3 * ball_geom_];
-
-  cv::Mat overlay_view;
-  std::vector<cv::Point2d> path_px, hit_px;
-  bool contact_was = false, out_done = false, dist_done = false;
-  double min_dist = INFINITY;
-  const double dt = sim.timestep();
-  while (sim.time() < t_stop - 0.5 * dt) {
-    if (Interrupted()) {  // Ctrl-C: stop within the throw, at a step
-      r.interrupted = true;
-      break;
-    }
-    try {
-      sim.Step();
-    } catch (const DivergenceError&) {  // keep what ran; the caller rethrows
-      r.diverged = std::current_exception();
-      break;
-    }
-    const double t = sim.time();
-    Vec3d ball, paddle;
-    for (int i = 0; i < 3; ++i) {
-      ball[i] = d->qpos[ball_.qpos + i];
-      paddle[i] = d->site_xpos[3 * arm.paddle_site + i];
-    }
-    // contact, the ball leaving the paddle, where it lands
-    const bool contact = Touching(d, ball_geom_, blade_geom_);
-    if (contact && !r.hit) {
-      r.hit = true;
-      r.hit_time = t;
-      r.contact_offset = Dist(ball, paddle);
-    }
-    if (!r.hit) min_dist = std::min(min_dist, Dist(ball, paddle));
-    if (r.hit && contact_was && !contact && !out_done) {
-      out_done = true;
-      for (int i = 0; i < 3; ++i) r.out_vel[i] = d->qvel[ball_.qvel + i];
-    }
-    if (out_done && !r.lands_on_table && std::isnan(r.landing[0]) &&
-        ball[2] <= table_top_ + r_ball + 1e-3 && d->qvel[ball_.qvel + 2] < 0) {
-      r.landing = ball;
-      r.lands_on_table =
-          std::abs(ball[0]) <= kTableHalfX && std::abs(ball[1]) <= kTableHalfY;
-    }
-    contact_was = contact;
-    // paddle against the free-flight ball at the planned crossing time
-    if (!dist_done && !r.planning.empty() &&
-        t >= r.planning.back().plan.prediction.t - 0.5 * dt) {
-      dist_done = true;
-      const BallState b = FlightAt(truth_model, spec.start, t);
-      r.distance_at_predicted = Dist(paddle, b.pos);
-    }
-    // tracking error over the planned motion, at 1 ms
-    auto ref = planner.reference();
-    if (ref && t >= ref->t_start() && t <= ref->t_end() &&
-        sim.tick() % 2 == 0) {
-      r.rmse.Add(ref->Sample(t).q, arm.Position(d));
-    }
-    if (sim.tick() % s.log_decimation == 0) {
-      ArmRecord a;
-      a.t = t;
-      a.q_ref = controller->reference().Sample(t).q;
-      a.q = arm.Position(d);
-      a.paddle = paddle;
-      a.ball = ball;
-      r.arm.push_back(a);
-    }
-
-    // a camera frame: render, track, map, predict, plan
-    if (camera_clock.Due(t)) {
-      std::vector<cv::Mat> views;
-      for (const std::string& name : cam_names_) {
-        views.push_back(renderer_->Render(m, d, CameraView::Fixed(name),
-                                          s.cam_width, s.cam_height));
-        if (s.noise_sigma > 0)
-          AddSensorNoise(views.back(), s.noise_sigma, noise);
-      }
-      const cv::Mat& frame = views[0];
-      const VisionDetection& det = vision.AddFrames(t, views);
-      FrameRecord f;
-      f.t = t;
-      f.truth = ball;
-      const bool before_arm = !r.hit && (!r.crosses || t <= r.truth_cross.t);
-      f.in_view =
-          before_arm && InImage(cam, cam.Project({ball[0], ball[1], ball[2]}));
-      f.found = det.found;
-      if (det.found) {
-        f.px = det.tracks[0].blob.centroid;
-        f.world = {det.world[0], det.world[1], det.world[2]};
-      }
-      f.window = det.tracks[0].searched;
-      f.windowed = det.tracks[0].windowed;
-      if (f.in_view) {
-        ++r.frames_in_view;
-        if (det.found) ++r.detections;
-      }
-      const int k = static_cast<int>(camera_clock.frames()) - 1;
-      const size_t next = r.planning.size();
-      const bool plan_due = next < 2 && t >= plan_times[next] - 0.5 * dt;
-      if (plan_due || (before_arm && k % s.predict_every == 0)) {
-        f.prediction = vision.Predict(target);
-        if (f.prediction.ok && (video || plan_due)) {
-          const FlightFitResult& fit = vision.last_fit();
-          const BallFlightModel fm = fit.Model(vision.options().fit);
-          const double to_cross = std::max(0.0, f.prediction.t - fit.t_ref);
-          std::vector<BallState> path =
-              IntegrateBallFlight(fm, fit.State(), to_cross, 0.01);
-          path_px = Project(cam, path);
-          if (plan_due) {
-            PlanningPoint p;
-            p.fit = f.prediction;
-            // the planner may meet the ball off the plane: a bit beyond it
-            p.plan_path =
-                IntegrateBallFlight(fm, fit.State(), to_cross + 0.15, 0.005);
-            p.fit_path = std::move(path);
-            p.fit_drag = fit.drag_coefficient;
-            p.fit_spin = fit.spin;
-            r.planning.push_back(p);
-          }
-        }
-      }
-      if (plan_due && r.planning.size() > next) {
-        PlanningPoint& p = r.planning.back();
-        p.seed = vision.PredictSeed(target, seed_opts);
-        const BallPrediction& use = s.predictor == "seed" ? p.seed : p.fit;
-        p.plan = planner.Plan(
-            t, use, arm.Position(d),
-            s.predictor == "seed" ? std::vector<BallState>{} : p.plan_path);
-        if (!p.plan.ok) {
-          r.planning.pop_back();  // try again at the next frame
-        } else {
-          if (next == 0) controller->set_reference(planner.reference());
-          const auto& at = p.plan.prediction.pos;
-          hit_px.push_back(cam.Project({at[0], at[1], at[2]}));
-        }
-      }
-      if (video) {
-        CameraOverlay o;
-        o.track = &det.tracks[0];
-        o.path = path_px;
-        o.hit_points = hit_px;
-        overlay_view = DrawCameraOverlay(frame, o);
-      }
-      r.frames.push_back(f);
-    }
-    if (video) {
-      char line[160];
-      std::snprintf(
-          line, sizeof(line), "throw %d  %s  detections %d/%d  %s", spec.index,
-          s.design == "ct" ? "computed torque" : "PD", r.detections,
-          r.frames_in_view,
-          r.hit ? "HIT" : (r.planning.empty() ? "tracking" : "moving"));
-      video->Observe(t_offset + t, *renderer_, m, d, overlay_view, {line});
-    }
+// contact, the ball leaving the paddle, where it lands; the paddle against
+// the free-flight ball at the planned crossing time
+void ThrowRunner::Physics(const Simulation& sim) {
+  const mjData* d = sim.data();
+  const double t = sim.time(), dt = sim.timestep();
+  for (int i = 0; i < 3; ++i) {
+    ball_[i] = d->qpos[rig_.ball_.qpos + i];
+    paddle_[i] = d->site_xpos[3 * arm_.paddle_site + i];
   }
-  r.min_distance = min_dist;
-  r.saturated_ticks = controller->saturated_ticks();
-  return r;
+  const bool contact = Touching(d, rig_.ball_geom_, rig_.blade_geom_);
+  if (contact && !r_.hit) {
+    r_.hit = true;
+    r_.hit_time = sim.step_time();
+    r_.contact_offset = Dist(ball_, paddle_);
+  }
+  if (!r_.hit) min_dist_ = std::min(min_dist_, Dist(ball_, paddle_));
+  if (r_.hit && contact_was_ && !contact && !out_done_) {
+    out_done_ = true;
+    for (int i = 0; i < 3; ++i) r_.out_vel[i] = d->qvel[rig_.ball_.qvel + i];
+  }
+  if (out_done_ && !r_.lands_on_table && std::isnan(r_.landing[0]) &&
+      ball_[2] <= rig_.table_top_ + r_ball_ + 1e-3 &&
+      d->qvel[rig_.ball_.qvel + 2] < 0) {
+    r_.landing = ball_;
+    r_.lands_on_table =
+        std::abs(ball_[0]) <= kTableHalfX && std::abs(ball_[1]) <= kTableHalfY;
+  }
+  contact_was_ = contact;
+  if (!dist_done_ && !r_.planning.empty() &&
+      t >= r_.planning.back().plan.prediction.t - 0.5 * dt) {
+    dist_done_ = true;
+    const BallState b = FlightAt(truth_model_, spec_.start, t);
+    r_.distance_at_predicted = Dist(paddle_, b.pos);
+  }
+}
+
+// tracking error over the planned motion (added at 1 ms)
+void ThrowRunner::TrackingError(const Simulation& sim) {
+  const double t = sim.time();
+  auto ref = planner_.reference();
+  if (ref && t >= ref->t_start() && t <= ref->t_end()) {
+    r_.rmse.Add(ref->Sample(t).q, arm_.Position(sim.data()));
+  }
+}
+
+void ThrowRunner::LogArm(const Simulation& sim) {
+  ArmRecord a;
+  a.t = sim.step_time();
+  a.q_ref = controller_->reference().Sample(sim.time()).q;
+  a.q = arm_.Position(sim.data());
+  a.paddle = paddle_;
+  a.ball = ball_;
+  if (log_.arm) log_.arm(spec_.index, a);
+  if (r_.arm.size() < log_.keep_max) r_.arm.push_back(a);
+}
+
+// a camera frame: render, track, map, predict, plan
+void ThrowRunner::Camera(Simulation& sim) {
+  const double t = sim.time(), dt = sim.timestep();
+  if (!camera_clock_.Due(t)) return;
+  std::vector<cv::Mat> views;
+  for (const std::string& name : rig_.cam_names_) {
+    views.push_back(rig_.renderer_->Render(
+        m_, sim.data(), CameraView::Fixed(name), s_.cam_width, s_.cam_height));
+    if (s_.noise_sigma > 0)
+      AddSensorNoise(views.back(), s_.noise_sigma, noise_);
+  }
+  const VisionDetection& det = vision_.AddFrames(t, views);
+  const bool before_arm = !r_.hit && (!r_.crosses || t <= r_.truth_cross.t);
+  FrameRecord f = Detect(sim, det, before_arm);
+  const int k = static_cast<int>(camera_clock_.frames()) - 1;
+  const size_t next = r_.planning.size();
+  const double plan_times[2] = {s_.predict_t1, s_.predict_t2};
+  const bool plan_due = next < 2 && t >= plan_times[next] - 0.5 * dt;
+  if (plan_due || (before_arm && k % s_.predict_every == 0)) {
+    Predict(plan_due, f);
+  }
+  if (plan_due && r_.planning.size() > next) Plan(t, next);
+  if (video_) {
+    CameraOverlay o;
+    o.track = &det.tracks[0];
+    o.path = path_px_;
+    o.hit_points = hit_px_;
+    overlay_view_ = DrawCameraOverlay(views[0], o);
+  }
+  if (log_.frame) log_.frame(spec_.index, f);
+  if (r_.frames.size() < log_.keep_max) r_.frames.push_back(f);
+}
+
+FrameRecord ThrowRunner::Detect(const Simulation& sim,
+                                const VisionDetection& det, bool before_arm) {
+  const PinholeCamera& cam = rig_.cams_[0];
+  FrameRecord f;
+  f.t = sim.step_time();
+  f.truth = ball_;
+  f.in_view =
+      before_arm && InImage(cam, cam.Project({ball_[0], ball_[1], ball_[2]}));
+  f.found = det.found;
+  if (det.found) {
+    f.px = det.tracks[0].blob.centroid;
+    f.world = {det.world[0], det.world[1], det.world[2]};
+  }
+  f.window = det.tracks[0].searched;
+  f.windowed = det.tracks[0].windowed;
+  if (f.in_view) {
+    ++r_.frames_in_view;
+    if (det.found) ++r_.detections;
+  }
+  return f;
+}
+
+// the continuous prediction; at a planning time also the fitted paths
+void ThrowRunner::Predict(bool plan_due, FrameRecord& f) {
+  f.prediction = vision_.Predict(target_);
+  if (!f.prediction.ok || !(video_ || plan_due)) return;
+  const FlightFitResult& fit = vision_.last_fit();
+  const BallFlightModel fm = fit.Model(vision_.options().fit);
+  const double to_cross = std::max(0.0, f.prediction.t - fit.t_ref);
+  std::vector<BallState> path =
+      IntegrateBallFlight(fm, fit.State(), to_cross, 0.01);
+  path_px_ = Project(rig_.cams_[0], path);
+  if (!plan_due) return;
+  PlanningPoint p;
+  p.fit = f.prediction;
+  // the planner may meet the ball off the plane: a bit beyond it
+  p.plan_path = IntegrateBallFlight(fm, fit.State(), to_cross + 0.15, 0.005);
+  p.fit_path = std::move(path);
+  p.fit_drag = fit.drag_coefficient;
+  p.fit_spin = fit.spin;
+  r_.planning.push_back(p);
+}
+
+void ThrowRunner::Plan(double t, size_t next) {
+  PlanningPoint& p = r_.planning.back();
+  p.seed = vision_.PredictSeed(target_, seed_opts_);
+  const bool seed = s_.predictor == "seed";
+  p.plan = planner_.Plan(t, seed ? p.seed : p.fit, arm_.Position(sim_.data()),
+                         seed ? std::vector<BallState>{} : p.plan_path);
+  if (!p.plan.ok) {
+    r_.planning.pop_back();  // try again at the next frame
+    return;
+  }
+  if (next == 0) controller_->set_reference(planner_.reference());
+  const auto& at = p.plan.prediction.pos;
+  hit_px_.push_back(rig_.cams_[0].Project({at[0], at[1], at[2]}));
+}
+
+void ThrowRunner::Video(Simulation& sim) {
+  char line[160];
+  std::snprintf(line, sizeof(line), "throw %d  %s  detections %d/%d  %s",
+                spec_.index, s_.design == "ct" ? "computed torque" : "PD",
+                r_.detections, r_.frames_in_view,
+                r_.hit ? "HIT" : (r_.planning.empty() ? "tracking" : "moving"));
+  video_->Observe(t_offset_ + sim.time(), *rig_.renderer_, m_, sim.data(),
+                  overlay_view_, {line});
+}
+
+ThrowResult PingpongRig::RunThrow(const ThrowSpec& spec, std::uint64_t seed,
+                                  PingpongVideo* video, double t_offset,
+                                  const ThrowLog& log) {
+  return ThrowRunner(*this, spec, seed, video, t_offset, log).Run();
 }
 
 }  // namespace pg

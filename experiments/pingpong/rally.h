@@ -12,6 +12,8 @@
 #include <array>
 #include <cstdint>
 #include <exception>
+#include <functional>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -78,9 +80,23 @@ struct ThrowResult {
   bool lands_on_table = false;
   Vec3d landing{NAN, NAN, NAN};  // m, first table touch after the hit
   std::int64_t saturated_ticks = 0;
+  double t_end = 0;             // s, simulated time the throw reached
   bool interrupted = false;     // Ctrl-C stopped the throw before its end
   std::exception_ptr diverged;  // the DivergenceError that stopped it
 };
+
+// Where a throw's records go as it runs: each camera frame and each arm
+// sample (every log.decimation-th step) is handed to `frame` / `arm` (with
+// the throw index) when set, and kept in the ThrowResult while it holds
+// fewer than keep_max of that kind (memory flat with run length when
+// streamed).
+struct ThrowLog {
+  std::function<void(int, const FrameRecord&)> frame;
+  std::function<void(int, const ArmRecord&)> arm;
+  std::size_t keep_max = std::numeric_limits<std::size_t>::max();
+};
+
+class ThrowRunner;
 
 class PingpongRig {
  public:
@@ -88,8 +104,11 @@ class PingpongRig {
   PingpongRig(const PingpongSetup& setup, GlBackend backend, int render_w,
               int render_h, bool shadows);
 
+  // One throw on the run loop (src/run/run_loop.h): Ctrl-C stops it at a
+  // step (interrupted), a divergence is kept in `diverged`.
   ThrowResult RunThrow(const ThrowSpec& spec, std::uint64_t seed,
-                       PingpongVideo* video = nullptr, double t_offset = 0);
+                       PingpongVideo* video = nullptr, double t_offset = 0,
+                       const ThrowLog& log = {});
 
   // the cameras in use (cam_main, and cam_top for stereo)
   const std::vector<PinholeCamera>& cameras() const { return cams_; }
@@ -106,6 +125,7 @@ class PingpongRig {
   const mjModel* model() const { return model_.get(); }
 
  private:
+  friend class ThrowRunner;
   PipelineOptions VisionOptions(const ThrowSpec& spec) const;
 
   PingpongSetup setup_;

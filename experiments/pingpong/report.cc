@@ -77,99 +77,91 @@ PredictionError ErrorOf(const ThrowResult& r, const BallPrediction& p) {
   return e;
 }
 
-void WriteFramesCsv(const std::string& path,
-                    const std::vector<ThrowResult>& rs) {
-  CsvLog log(path,
-             {"throw",  "t",      "ball_x", "ball_y", "ball_z",   "in_view",
-              "found",  "u",      "v",      "det_x",  "det_y",    "det_z",
-              "win_x",  "win_y",  "win_w",  "win_h",  "windowed", "pred_ok",
-              "pred_t", "pred_x", "pred_y", "pred_z"});
-  for (const auto& r : rs) {
-    for (const auto& f : r.frames) {
-      const BallPrediction& p = f.prediction;
-      log.Log({double(r.spec.index),
-               f.t,
-               f.truth[0],
-               f.truth[1],
-               f.truth[2],
-               f.in_view ? 1.0 : 0.0,
-               f.found ? 1.0 : 0.0,
-               f.px.x,
-               f.px.y,
-               f.world[0],
-               f.world[1],
-               f.world[2],
-               double(f.window.x),
-               double(f.window.y),
-               double(f.window.width),
-               double(f.window.height),
-               f.windowed ? 1.0 : 0.0,
-               p.ok ? 1.0 : 0.0,
-               p.t,
-               p.pos[0],
-               p.pos[1],
-               p.pos[2]});
-    }
-  }
-  log.Close();
+std::vector<std::string> FrameColumns() {
+  return {"throw",    "t_s",      "ball_x_m", "ball_y_m", "ball_z_m", "in_view",
+          "found",    "u_px",     "v_px",     "det_x_m",  "det_y_m",  "det_z_m",
+          "win_x_px", "win_y_px", "win_w_px", "win_h_px", "windowed", "pred_ok",
+          "pred_t_s", "pred_x_m", "pred_y_m", "pred_z_m"};
 }
 
-void WriteArmCsv(const std::string& path, const std::vector<ThrowResult>& rs) {
-  std::vector<std::string> cols = {"throw", "t"};
+void FrameRow(int throw_index, const FrameRecord& f, std::vector<double>& row) {
+  const BallPrediction& p = f.prediction;
+  row = {double(throw_index),
+         f.t,
+         f.truth[0],
+         f.truth[1],
+         f.truth[2],
+         f.in_view ? 1.0 : 0.0,
+         f.found ? 1.0 : 0.0,
+         f.px.x,
+         f.px.y,
+         f.world[0],
+         f.world[1],
+         f.world[2],
+         double(f.window.x),
+         double(f.window.y),
+         double(f.window.width),
+         double(f.window.height),
+         f.windowed ? 1.0 : 0.0,
+         p.ok ? 1.0 : 0.0,
+         p.t,
+         p.pos[0],
+         p.pos[1],
+         p.pos[2]};
+}
+
+std::vector<std::string> ArmColumns() {
+  std::vector<std::string> cols = {"throw", "t_s"};
   for (int i = 1; i <= arm::kNumJoints; ++i) {
-    cols.push_back(JointLabel(i) + "_ref");
-    cols.push_back(JointLabel(i));
+    cols.push_back(JointLabel(i) + "_ref_rad");
+    cols.push_back(JointLabel(i) + "_rad");
   }
-  for (const char* c :
-       {"paddle_x", "paddle_y", "paddle_z", "ball_x", "ball_y", "ball_z"}) {
+  for (const char* c : {"paddle_x_m", "paddle_y_m", "paddle_z_m", "ball_x_m",
+                        "ball_y_m", "ball_z_m"}) {
     cols.push_back(c);
   }
-  CsvLog log(path, cols);
-  std::vector<double> row;
-  for (const auto& r : rs) {
-    for (const auto& a : r.arm) {
-      row = {double(r.spec.index), a.t};
-      for (int i = 0; i < arm::kNumJoints; ++i) {
-        row.push_back(a.q_ref[i]);
-        row.push_back(a.q[i]);
-      }
-      row.insert(row.end(), {a.paddle[0], a.paddle[1], a.paddle[2], a.ball[0],
-                             a.ball[1], a.ball[2]});
-      log.Log(row);
-    }
+  return cols;
+}
+
+void ArmRow(int throw_index, const ArmRecord& a, std::vector<double>& row) {
+  row = {double(throw_index), a.t};
+  for (int i = 0; i < arm::kNumJoints; ++i) {
+    row.push_back(a.q_ref[i]);
+    row.push_back(a.q[i]);
   }
-  log.Close();
+  row.insert(row.end(), {a.paddle[0], a.paddle[1], a.paddle[2], a.ball[0],
+                         a.ball[1], a.ball[2]});
 }
 
 void WriteThrowsCsv(const std::string& path,
                     const std::vector<ThrowResult>& rs) {
   CsvLog log(path, {"throw",
-                    "vx0",
-                    "vz0",
-                    "spin_y",
-                    "cross_t",
-                    "cross_z",
+                    "vx0_mps",
+                    "vz0_mps",
+                    "spin_y_radps",
+                    "cross_t_s",
+                    "cross_z_m",
                     "err_fit_t1_m",
                     "err_fit_t2_m",
                     "err_seed_t1_m",
                     "err_seed_t2_m",
                     "detection_rate",
                     "hit",
-                    "hit_t",
+                    "hit_t_s",
                     "contact_offset_m",
                     "distance_at_predicted_m",
                     "rmse_combined_deg",
-                    "out_vx",
-                    "out_vz",
+                    "out_vx_mps",
+                    "out_vz_mps",
                     "lands_on_table",
-                    "landing_x",
+                    "landing_x_m",
                     "ik_error_m",
                     "late",
                     "class",
                     "reach_error_m",
-                    "vy0",
-                    "spin_z",
-                    "cross_y",
+                    "vy0_mps",
+                    "spin_z_radps",
+                    "cross_y_m",
                     "true_cd",
                     "true_cl",
                     "fit_cd_t2",

@@ -1,6 +1,8 @@
 // What a ping-pong run writes: CSV logs of the camera frames (ball truth,
 // detections, continuous predictions) and of the arm (references, joints,
 // paddle), a per-throw summary, metrics.json figures, and the plots.
+// Units: m, s, rad, px; the frames' world columns and the ball are world
+// frame.
 #ifndef PG_EXPERIMENTS_PINGPONG_REPORT_H_
 #define PG_EXPERIMENTS_PINGPONG_REPORT_H_
 
@@ -20,9 +22,14 @@ struct PredictionError {
 };
 PredictionError ErrorOf(const ThrowResult& r, const BallPrediction& p);
 
-void WriteFramesCsv(const std::string& path,
-                    const std::vector<ThrowResult>& rs);
-void WriteArmCsv(const std::string& path, const std::vector<ThrowResult>& rs);
+// frames.csv and arm.csv, streamed as the throws run: the columns (units
+// in the names; times are step count * timestep) and one row of a record
+std::vector<std::string> FrameColumns();
+void FrameRow(int throw_index, const FrameRecord& f, std::vector<double>& row);
+std::vector<std::string> ArmColumns();
+void ArmRow(int throw_index, const ArmRecord& a, std::vector<double>& row);
+
+// throws.csv: one row per throw
 void WriteThrowsCsv(const std::string& path,
                     const std::vector<ThrowResult>& rs);
 

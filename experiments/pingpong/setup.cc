@@ -4,6 +4,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "controllers/ball/param_blocks.h"
+#include "src/io/csv_log.h"
+#include "src/sim/error.h"
 #include "src/sim/random.h"
 
 namespace pg {
@@ -11,131 +14,140 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::array<double, 3> Vec3(const std::vector<double>& v) {
-  return {v[0], v[1], v[2]};
+ParamBinding<LauncherSpec> LauncherParams() {
+  using L = LauncherSpec;
+  ParamBinding<L> b;
+  b.Bind("launcher.start_m", &L::start, "m", "launch position (world)");
+  b.Bind("launcher.speed_m_s", &L::speed, "m/s", {0.5, 30.0},
+         "nominal launch speed");
+  b.Bind("launcher.elevation_deg", &L::elevation_deg, "deg", {-89.0, 89.0},
+         "nominal angle above horizontal");
+  b.Bind("launcher.azimuth_deg", &L::azimuth_deg, "deg", {-30.0, 30.0},
+         "direction from +x towards +y");
+  b.Bind("launcher.spin_rad_s", &L::spin, "rad/s",
+         "nominal spin (world); -y is backspin");
+  b.Bind("launcher.speed_sigma_m_s", &L::speed_sigma, "m/s", {0.0, 5.0},
+         "per-throw speed spread");
+  b.Bind("launcher.elevation_sigma_deg", &L::elevation_sigma_deg, "deg",
+         {0.0, 20.0}, "per-throw elevation spread");
+  b.Bind("launcher.azimuth_sigma_deg", &L::azimuth_sigma_deg, "deg",
+         {0.0, 20.0}, "per-throw lateral (azimuth) spread");
+  b.Bind("launcher.spin_sigma_rad_s", &L::spin_sigma, "rad/s", {0.0, 500.0},
+         "per-throw spread of spin y");
+  b.Bind("launcher.sidespin_sigma_rad_s", &L::sidespin_sigma, "rad/s",
+         {0.0, 500.0}, "per-throw spread of spin z (sidespin)");
+  b.Renamed("launcher.start", "launcher.start_m")
+      .Renamed("launcher.speed", "launcher.speed_m_s")
+      .Renamed("launcher.spin", "launcher.spin_rad_s")
+      .Renamed("launcher.speed_sigma", "launcher.speed_sigma_m_s")
+      .Renamed("launcher.spin_sigma", "launcher.spin_sigma_rad_s")
+      .Renamed("launcher.sidespin_sigma", "launcher.sidespin_sigma_rad_s");
+  return b;
+}
+
+// the simulated ball: the shared ball.* block is the centre of the draws
+ParamBinding<AeroSpread> BallParams() {
+  using A = AeroSpread;
+  ParamBinding<A> b;
+  b.Include(&A::centre, BallAeroParamBlock());
+  b.Bind("ball.drag_spread", &A::drag_spread, "", {0.0, 0.5},
+         "per-throw C_D uniform in ball.drag_coefficient +- this");
+  b.Bind("ball.lift_spread", &A::lift_spread, "", {0.0, 0.5},
+         "per-throw C_L uniform in ball.lift_coefficient +- this");
+  b.Renamed("aero.drag_coefficient", "ball.drag_coefficient")
+      .Renamed("aero.drag_spread", "ball.drag_spread")
+      .Renamed("aero.lift_coefficient", "ball.lift_coefficient")
+      .Renamed("aero.lift_spread", "ball.lift_spread")
+      .Renamed("aero.air_density", "ball.air_density_kg_m3");
+  return b;
+}
+
+ParamBinding<EstimatorBelief> BeliefParams() {
+  using E = EstimatorBelief;
+  ParamBinding<E> b;
+  b.Bind("fit.air_density_kg_m3", &E::air_density, "kg/m^3", {0.5, 2.0},
+         "estimator's air density (20 C, sea level)");
+  b.Bind("fit.drag_start", &E::drag_start, "", {0.05, 2.0},
+         "estimator's start value of C_D");
+  b.Bind("fit.lift_coefficient", &E::lift, "", {0.01, 2.0},
+         "estimator's C_L (it fits the spin; only C_L x spin shows)");
+  b.Bind("fit.spin_prior_sigma_rad_s", &E::spin_prior, "rad/s", {1.0, 1e4},
+         "estimator's weak prior on the spin around 0");
+  b.Renamed("fit.air_density", "fit.air_density_kg_m3")
+      .Renamed("fit.spin_prior_sigma", "fit.spin_prior_sigma_rad_s");
+  return b;
+}
+
+// camera cam_main (and cam_top for stereo), vision, prediction, planning
+void BindVision(ParamBinding<PingpongSetup>& b) {
+  using S = PingpongSetup;
+  b.Bind("camera.width", &S::cam_width, "", {64, 1920},
+         "camera frame width, px (seed: 1920)");
+  b.Bind("camera.height", &S::cam_height, "", {40, 1200},
+         "camera frame height, px (seed: 1200)");
+  b.Bind("camera.fps", &S::cam_fps, "", {10.0, 1000.0},
+         "camera frames per simulated second (seed: 165)");
+  b.Bind("camera.calibrate", &S::calibrate,
+         "calibrate cam_main on rendered chessboard views and use the "
+         "calibration (false: the MJCF camera's exact intrinsics)");
+  b.Bind("camera.noise_sigma_dn", &S::noise_sigma, "DN", {0.0, 50.0},
+         "sensor noise per pixel");
+  b.Bind("vision.mapping", &S::mapping, {"stereo", "plane_scale", "ray_plane"},
+         "pixel -> world: cam_main and cam_top triangulated, or cam_main "
+         "alone with the seed's plane scales or a ray cut with the launch "
+         "plane");
+  b.Bind("predict.t1_s", &S::predict_t1, "s", {0.02, 5.0},
+         "first planning prediction, into the flight");
+  b.Bind("predict.t2_s", &S::predict_t2, "s", {0.02, 5.0},
+         "second planning prediction (retarget)");
+  b.Bind("predict.every_frames", &S::predict_every, "", {1, 1000},
+         "continuous prediction every n-th frame");
+  b.Bind("predict.predictor", &S::predictor, {"fit", "seed"},
+         "estimator that drives the arm: Ceres flight fit or seed 004's");
+  b.Renamed("camera.noise_sigma", "camera.noise_sigma_dn")
+      .Renamed("predict.t1", "predict.t1_s")
+      .Renamed("predict.t2", "predict.t2_s");
 }
 
 }  // namespace
 
-void DeclarePingpongParams(ParamSet& p) {
-  p.AddInt("throws.n", 3, "number of throws", 1, 1000);
-  p.AddVector("launcher.start", {-1.3, 0.0, 0.95},
-              "launch position, m (world)");
-  p.AddDouble("launcher.speed", 6.6, "nominal launch speed, m/s", 0.5, 30.0);
-  p.AddDouble("launcher.elevation_deg", 52.0,
-              "nominal angle above horizontal, deg", -89.0, 89.0);
-  p.AddDouble("launcher.azimuth_deg", 0.0, "direction from +x towards +y, deg",
-              -30.0, 30.0);
-  p.AddVector("launcher.spin", {0.0, -50.0, 0.0},
-              "nominal spin, rad/s (world); -y is backspin");
-  p.AddDouble("launcher.speed_sigma", 0.1, "per-throw speed spread, m/s", 0.0,
-              5.0);
-  p.AddDouble("launcher.elevation_sigma_deg", 1.0,
-              "per-throw elevation spread, deg", 0.0, 20.0);
-  p.AddDouble("launcher.azimuth_sigma_deg", 2.0,
-              "per-throw lateral (azimuth) spread, deg", 0.0, 20.0);
-  p.AddDouble("launcher.spin_sigma", 20.0, "per-throw spread of spin y, rad/s",
-              0.0, 500.0);
-  p.AddDouble("launcher.sidespin_sigma", 20.0,
-              "per-throw spread of spin z (sidespin), rad/s", 0.0, 500.0);
-  p.AddDouble("aero.drag_coefficient", 0.50,
-              "simulated ball: centre of the per-throw C_D draw", 0.1, 2.0);
-  p.AddDouble("aero.drag_spread", 0.10,
-              "simulated ball: C_D uniform in centre +- this", 0.0, 0.5);
-  p.AddDouble("aero.lift_coefficient", 0.15,
-              "simulated ball: centre of the per-throw C_L draw (seed form)",
-              0.0, 2.0);
-  p.AddDouble("aero.lift_spread", 0.10,
-              "simulated ball: C_L uniform in centre +- this", 0.0, 0.5);
-  p.AddDouble("aero.air_density", 1.29, "simulated air density, kg/m^3", 0.5,
-              2.0);
-  p.AddDouble("fit.air_density", 1.204,
-              "estimator's air density, kg/m^3 (20 C, sea level)", 0.5, 2.0);
-  p.AddDouble("fit.drag_start", 0.45, "estimator's start value of C_D", 0.05,
-              2.0);
-  p.AddDouble("fit.lift_coefficient", 0.10,
-              "estimator's C_L (it fits the spin; only C_L x spin shows)", 0.01,
-              2.0);
-  p.AddDouble("fit.spin_prior_sigma", 300.0,
-              "estimator's weak prior on the spin around 0, rad/s", 1.0, 1e4);
-  p.AddDouble("sim.timestep", 0.0005, "physics step, s", 1e-4, 0.001);
-  p.AddInt("camera.width", 640, "camera frame width, px (seed: 1920)", 64,
-           1920);
-  p.AddInt("camera.height", 400, "camera frame height, px (seed: 1200)", 40,
-           1200);
-  p.AddDouble("camera.fps", 165.0, "camera frame rate (seed: 165)", 10.0,
-              1000.0);
-  p.AddBool("camera.calibrate", true,
-            "calibrate cam_main on rendered chessboard views and use the "
-            "calibration (false: the MJCF camera's exact intrinsics)");
-  p.AddDouble("camera.noise_sigma", 2.0, "sensor noise, DN per pixel", 0.0,
-              50.0);
-  p.AddChoice("vision.mapping", "stereo",
-              {"stereo", "plane_scale", "ray_plane"},
-              "pixel -> world: cam_main and cam_top triangulated, or "
-              "cam_main alone with the seed's plane scales or a ray cut with "
-              "the launch plane");
-  p.AddDouble("predict.t1", 0.3, "first planning prediction, s into the flight",
-              0.02, 5.0);
-  p.AddDouble("predict.t2", 0.7, "second planning prediction (retarget), s",
-              0.02, 5.0);
-  p.AddInt("predict.every_frames", 3, "continuous prediction every n-th frame",
-           1, 1000);
-  p.AddChoice("predict.predictor", "fit", {"fit", "seed"},
-              "estimator that drives the arm: Ceres flight fit or seed 004's");
-  p.AddDouble("plan.paddle_theta_deg", 0.0,
-              "paddle tilt in the flight plane (0: square to +x flight), deg",
-              -60.0, 60.0);
-  p.AddDouble("plan.arrive_early_s", 0.03, "paddle arrives this early, s", 0.0,
-              0.5);
-  p.AddBool("plan.exact_ends", true,
-            "sigmoid reaches its goal exactly at t_end");
-  p.AddChoice("control.design", "pd", {"pd", "ct"},
-              "joint controller: manufacturer's PD or computed torque");
-  p.AddInt("log.decimation", 4, "arm log every n-th physics step", 1);
+ParamBinding<PingpongSetup> PingpongParams() {
+  using S = PingpongSetup;
+  ParamBinding<S> b;
+  b.Bind("throws.n", &S::throws, "", {1, 1000}, "number of throws");
+  b.Include(&S::launcher, LauncherParams());
+  b.Include(&S::aero, BallParams());
+  b.Include(&S::belief, BeliefParams());
+  b.Include(&S::sim, SimParamBlock().Only({"sim.timestep_s"}));
+  b.Renamed("sim.timestep", "sim.timestep_s");
+  BindVision(b);
+  b.Bind("plan.paddle_theta_deg", &S::paddle_theta_deg, "deg", {-60.0, 60.0},
+         "paddle tilt in the flight plane (0: square to +x flight)");
+  b.Bind("plan.arrive_early_s", &S::arrive_early, "s", {0.0, 0.5},
+         "paddle arrives this early");
+  b.Bind("plan.exact_ends", &S::exact_ends,
+         "sigmoid reaches its goal exactly at t_end");
+  b.Bind("control.design", &S::design, {"pd", "ct"},
+         "joint controller: manufacturer's PD or computed torque");
+  b.Include(&S::log, LogParamBlock());
+  b.Include(&S::debug, DebugParamBlock());
+  return b;
+}
+
+void CheckPingpongSetup(const PingpongSetup& s) {
+  // the arm's controllers and the contact with the ball are tuned for
+  // 0.1-1 ms steps (wider steps lose the paddle contact)
+  const double dt = s.sim.timestep_s;
+  if (dt < 1e-4 || dt > 0.001) {
+    throw Error("parameter 'sim.timestep_s': " + FormatDouble(dt) +
+                " s is outside [0.0001, 0.001] s, the steps pingpong's arm "
+                "control is tuned for");
+  }
 }
 
 PingpongSetup PingpongSetupFromParams(const ParamSet& p, double duration) {
-  PingpongSetup s;
-  LauncherSpec& l = s.launcher;
-  l.start = Vec3(p.GetVector("launcher.start"));
-  l.speed = p.GetDouble("launcher.speed");
-  l.elevation_deg = p.GetDouble("launcher.elevation_deg");
-  l.azimuth_deg = p.GetDouble("launcher.azimuth_deg");
-  l.spin = Vec3(p.GetVector("launcher.spin"));
-  l.speed_sigma = p.GetDouble("launcher.speed_sigma");
-  l.elevation_sigma_deg = p.GetDouble("launcher.elevation_sigma_deg");
-  l.azimuth_sigma_deg = p.GetDouble("launcher.azimuth_sigma_deg");
-  l.spin_sigma = p.GetDouble("launcher.spin_sigma");
-  l.sidespin_sigma = p.GetDouble("launcher.sidespin_sigma");
-  s.throws = static_cast<int>(p.GetInt("throws.n"));
+  PingpongSetup s = PingpongParams().Read(p);
   s.throw_duration = duration;
-  s.aero.drag = p.GetDouble("aero.drag_coefficient");
-  s.aero.drag_spread = p.GetDouble("aero.drag_spread");
-  s.aero.lift = p.GetDouble("aero.lift_coefficient");
-  s.aero.lift_spread = p.GetDouble("aero.lift_spread");
-  s.aero.air_density = p.GetDouble("aero.air_density");
-  s.belief.air_density = p.GetDouble("fit.air_density");
-  s.belief.drag_start = p.GetDouble("fit.drag_start");
-  s.belief.lift = p.GetDouble("fit.lift_coefficient");
-  s.belief.spin_prior = p.GetDouble("fit.spin_prior_sigma");
-  s.timestep = p.GetDouble("sim.timestep");
-  s.cam_width = static_cast<int>(p.GetInt("camera.width"));
-  s.cam_height = static_cast<int>(p.GetInt("camera.height"));
-  s.cam_fps = p.GetDouble("camera.fps");
-  s.noise_sigma = p.GetDouble("camera.noise_sigma");
-  s.calibrate = p.GetBool("camera.calibrate");
-  s.mapping = p.GetString("vision.mapping");
-  s.predict_t1 = p.GetDouble("predict.t1");
-  s.predict_t2 = p.GetDouble("predict.t2");
-  s.predict_every = static_cast<int>(p.GetInt("predict.every_frames"));
-  s.predictor = p.GetString("predict.predictor");
-  s.paddle_theta_deg = p.GetDouble("plan.paddle_theta_deg");
-  s.arrive_early = p.GetDouble("plan.arrive_early_s");
-  s.exact_ends = p.GetBool("plan.exact_ends");
-  s.design = p.GetString("control.design");
-  s.log_decimation = static_cast<int>(p.GetInt("log.decimation"));
-  s.debug_nan_at = p.GetDouble("debug.nan_at_s");
   return s;
 }
 
@@ -162,11 +174,12 @@ std::vector<ThrowSpec> MakeThrows(const PingpongSetup& s, std::uint64_t seed) {
     t.spin[1] += l.spin_sigma * dw;
     t.spin[2] += l.sidespin_sigma * dz;
     const double ud = air.Uniform(-1, 1), ul = air.Uniform(-1, 1);
-    t.aero.air_density = s.aero.air_density;
+    const BallAeroParams& c = s.aero.centre;
+    t.aero.air_density = c.air_density;
     t.aero.drag_coefficient =
-        std::max(0.01, s.aero.drag + s.aero.drag_spread * ud);
+        std::max(0.01, c.drag_coefficient + s.aero.drag_spread * ud);
     t.aero.lift_coefficient =
-        std::max(0.0, s.aero.lift + s.aero.lift_spread * ul);
+        std::max(0.0, c.lift_coefficient + s.aero.lift_spread * ul);
     out.push_back(t);
   }
   return out;

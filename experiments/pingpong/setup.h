@@ -1,7 +1,8 @@
-// Parameters of the ping-pong experiment (seed 004's closed loop) and the
-// launcher that turns them into N throws: a nominal launch (position,
-// speed, direction, spin) perturbed per throw by Gaussian draws from the
-// run's "launcher" random stream. Units: m, s, rad/s, deg where named.
+// Parameters of the ping-pong experiment (seed 004's closed loop), declared
+// once (PingpongParams(), src/io/param_binding.h), and the launcher that
+// turns them into N throws: a nominal launch (position, speed, direction,
+// spin) perturbed per throw by Gaussian draws from the run's "launcher"
+// random stream. Units: m, s, rad/s, deg where named.
 #ifndef PG_EXPERIMENTS_PINGPONG_SETUP_H_
 #define PG_EXPERIMENTS_PINGPONG_SETUP_H_
 
@@ -12,7 +13,9 @@
 
 #include "controllers/ball/ball_aerodynamics.h"
 #include "controllers/ball/ball_flight.h"
+#include "src/io/param_binding.h"
 #include "src/io/params.h"
+#include "src/io/shared_params.h"
 
 namespace pg {
 
@@ -31,10 +34,12 @@ struct LauncherSpec {
 
 // The simulated ball's aerodynamics, drawn per throw (uniform in
 // centre +- spread), unknown to the estimator (docs/BALL.md).
+// The centre is the shared ball.* block (controllers/ball/param_blocks.h).
 struct AeroSpread {
-  double drag = 0.50, drag_spread = 0.10;  // C_D in [0.40, 0.60]
-  double lift = 0.15, lift_spread = 0.10;  // C_L (seed form) in [0.05, 0.25]
-  double air_density = 1.29;               // kg/m^3, the seed's
+  // C_D 0.50 in [0.40, 0.60], C_L (seed form) 0.15 in [0.05, 0.25], the
+  // seed's air density 1.29 kg/m^3; the radius is not drawn
+  BallAeroParams centre{1.29, 0.50, 0.15};
+  double drag_spread = 0.10, lift_spread = 0.10;
 };
 
 // What the estimator believes: its own constants, never the simulator's.
@@ -55,7 +60,7 @@ struct PingpongSetup {
   double stop_after_crossing = 0;
   AeroSpread aero;
   EstimatorBelief belief;
-  double timestep = 0.0005;  // s
+  SimParams sim{0.0005};  // physics step [s] (sim.timestep_s)
   // camera cam_main, rendered and processed at every frame
   int cam_width = 640, cam_height = 400;
   double cam_fps = 165.0;
@@ -76,8 +81,8 @@ struct PingpongSetup {
   bool exact_ends = true;         // sigmoid hits the goal at t_end exactly
   // control
   std::string design = "pd";  // pd (manufacturer's) | ct (computed torque)
-  int log_decimation = 4;     // arm log every n-th physics step
-  double debug_nan_at = -1;   // s; >= 0 injects a NaN force (tests)
+  LogParams log{4};           // arm log every n-th physics step
+  DebugParams debug;          // nan_at_s >= 0 injects a NaN force (tests)
 };
 
 struct ThrowSpec {
@@ -98,7 +103,14 @@ enum class ThrowClass {
 };
 const char* ThrowClassName(ThrowClass c);
 
-void DeclarePingpongParams(ParamSet& p);
+// Every parameter of the experiment, one line each (defaults from
+// PingpongSetup{}), with the old spellings declared renamed; throw_duration
+// is --duration and stop_after_crossing is not a parameter.
+ParamBinding<PingpongSetup> PingpongParams();
+// The checks of a setup that need more than one key (the physics step
+// range the arm's controllers are tuned for); throws pg::Error naming the
+// key.
+void CheckPingpongSetup(const PingpongSetup& s);
 PingpongSetup PingpongSetupFromParams(const ParamSet& p, double duration);
 
 // The throws of a run: the nominal one perturbed by the "launcher" stream

@@ -67,7 +67,18 @@ int RunWith(const std::vector<std::string>& args, double delay_s,
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
-    if (!reaped) kill(pid, SIGINT);
+    if (!reaped) {
+      kill(pid, SIGINT);
+      // Ctrl-C stops a run at a step: a run still going a minute later
+      // hangs (pingpong once checked it only between throws)
+      for (int i = 0; i < 600 && !reaped; ++i) {
+        reaped = waitpid(pid, &status, WNOHANG) == pid;
+        if (!reaped)
+          std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
+      Check(reaped, "stops within 60 s of SIGINT");
+      if (!reaped) kill(pid, SIGKILL);
+    }
   }
   if (!reaped) waitpid(pid, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

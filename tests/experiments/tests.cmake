@@ -38,7 +38,11 @@ set(pg_param_cases
   "ball_throw|sim.timestep=0.001|'sim.timestep' is now 'sim.timestep_s'"
   "cf_attitude_analysis|plant.mass=0.03|'plant.mass' is now 'crazyflie.mass_kg'"
   "cf_sysid|stand.dt=0.001|'stand.dt' is now 'stand.timestep_s'"
-  "cf_sysid|sim.integrator=Euler|unknown parameter 'sim.integrator'")
+  "cf_sysid|sim.integrator=Euler|unknown parameter 'sim.integrator'"
+  "pingpong|launcher.speed=5|'launcher.speed' is now 'launcher.speed_m_s'"
+  "pingpong|aero.drag_coefficient=0.5|'aero.drag_coefficient' is now 'ball.drag_coefficient'"
+  "pingpong|sim.timestep=0.0005|'sim.timestep' is now 'sim.timestep_s'"
+  "pingpong|sim.integrator=RK4|unknown parameter 'sim.integrator'")
 foreach(case ${pg_param_cases})
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 exp)
@@ -61,5 +65,7 @@ if(TARGET pingpong)
                    --set throws.n=2 --set camera.calibrate=false
                    --set camera.width=480
                    --set camera.height=300)
-  set_tests_properties(failure.pingpong PROPERTIES LABELS smoke TIMEOUT 300)
+  # also hostile (issue 10): Ctrl-C must stop it within the throw
+  set_tests_properties(failure.pingpong PROPERTIES LABELS "smoke;hostile"
+                       TIMEOUT 300)
 endif()

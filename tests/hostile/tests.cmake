@@ -26,6 +26,19 @@ foreach(exp ${PG_EXPERIMENTS})
   set_tests_properties(hostile.${exp} PROPERTIES LABELS hostile TIMEOUT 1500)
 endforeach()
 
+# checks the configuration alone decides, made before the run folder exists
+# (issue 10): pingpong's calibration on a too-small camera image
+if(TARGET pingpong)
+  add_test(NAME hostile.pingpong.camera_too_small
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:pingpong>
+                   -DOUT=${CMAKE_BINARY_DIR}/hostile/pingpong_camera
+                   "-DARGS=--no-video;--set;camera.width=64"
+                   "-DMESSAGE=parameter 'camera.width'"
+                   -P ${CMAKE_CURRENT_LIST_DIR}/rejected.cmake)
+  set_tests_properties(hostile.pingpong.camera_too_small PROPERTIES
+                       LABELS hostile TIMEOUT 300)
+endif()
+
 # the fuzz targets under a seeded mutator (bounded, in every test run)
 add_executable(fuzz_test ${CMAKE_CURRENT_LIST_DIR}/fuzz_test.cc
                ${CMAKE_CURRENT_LIST_DIR}/fuzz_inputs.cc)
