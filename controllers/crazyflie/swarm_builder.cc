@@ -1,10 +1,12 @@
 #include "controllers/crazyflie/swarm_builder.h"
 
 #include <string>
+#include <utility>
 
 #include "controllers/crazyflie/accelerometers.h"
 #include "controllers/crazyflie/aero.h"
 #include "controllers/crazyflie/rotors.h"
+#include "src/sim/error.h"
 #include "src/sim/free_body.h"
 #include "src/sim/model.h"
 #include "src/sim/random.h"
@@ -39,9 +41,11 @@ Swarm::Swarm(const SwarmSpec& spec)
     fc.drone = i;
     fc.motors = motors_;
     fc.imu = imu_;
-    fc.positioning.seed =
-        StreamSeed(spec.seed, "positioning/" + std::to_string(i));
-    fc.radio.seed = StreamSeed(spec.seed, "radio/" + std::to_string(i));
+    if (spec.stream_seeds) {
+      fc.positioning.seed =
+          StreamSeed(spec.seed, "positioning/" + std::to_string(i));
+      fc.radio.seed = StreamSeed(spec.seed, "radio/" + std::to_string(i));
+    }
     firmware_.push_back(std::make_shared<CrazyflieFirmware>(fc));
   }
 }
@@ -76,9 +80,15 @@ void Swarm::AttachAero(const AeroSwitches& aero) {
 void Swarm::Start() {
   if (!started_) {
     for (auto& f : firmware_) sim_->AddController(f);
+    for (auto& c : after_firmware_) sim_->AddController(c);
     started_ = true;
   }
   sim_->Start();
+}
+
+void Swarm::AddAfterFirmware(std::shared_ptr<Controller> c) {
+  if (started_) throw Error("Swarm: AddAfterFirmware after Start()");
+  after_firmware_.push_back(std::move(c));
 }
 
 std::vector<CrazyflieFirmware*> Swarm::firmwares() const {

@@ -22,6 +22,7 @@
 
 #include "controllers/crazyflie/crazyflie_mjcf.h"
 #include "controllers/crazyflie/firmware.h"
+#include "controllers/crazyflie/param_blocks.h"
 #include "controllers/crazyflie/plant_io.h"
 #include "src/sim/simulation.h"
 
@@ -29,10 +30,8 @@ namespace pg::cf {
 
 enum class PlantKind { kFull, kLean };
 
-// Aerodynamic models (aero.h), attached in this order after the rotors.
-struct AeroSwitches {
-  bool rotor_drag = false, ground_effect = false, downwash = false;
-};
+// Aerodynamic models (aero.h), attached in this order after the rotors:
+// AeroSwitches (param_blocks.h, the aero.* block) says which.
 
 struct SwarmSpec {
   // the model: drones (poses, yaw, LED colours; if empty, `n` on a line),
@@ -47,6 +46,9 @@ struct SwarmSpec {
   bool with_firmware = true;
   FirmwareConfig firmware;
   std::uint64_t seed = 1;
+  // false: every firmware keeps the template's positioning and radio seeds
+  // (a one-drone experiment that draws them itself)
+  bool stream_seeds = true;
   AeroSwitches aero;
   SimulationOptions options;
   std::string name = "crazyflie_swarm";  // for error messages
@@ -66,6 +68,9 @@ class Swarm {
   // Adds the firmware (after the controllers already added) and starts the
   // simulation (binds everything; throws pg::Error naming what is missing).
   void Start();
+  // `c` runs after the firmware (e.g. a motor driver reading its PWM);
+  // before Start().
+  void AddAfterFirmware(std::shared_ptr<Controller> c);
 
   int n() const { return n_; }
   Simulation& sim() { return *sim_; }
@@ -96,6 +101,7 @@ class Swarm {
   std::shared_ptr<MotorBank> motors_;
   std::shared_ptr<Imu> imu_;
   std::vector<std::shared_ptr<CrazyflieFirmware>> firmware_;
+  std::vector<std::shared_ptr<Controller>> after_firmware_;
   std::vector<int> qpos_, qvel_;
   bool started_ = false;
 };

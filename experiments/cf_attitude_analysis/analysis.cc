@@ -1,6 +1,7 @@
 #include "experiments/cf_attitude_analysis/analysis.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -286,6 +287,17 @@ Analysis RunAnalysis(const AnalysisSetup& setup) {
   a.delay_averaged = linsys::MaxDelayDifference(bf.bode[0], bf.bode[2]);
   a.delay_second = linsys::MaxDelayDifference(bf.bode[0], bf.bode[3]);
   return a;
+}
+
+double ModelStepAt(const Analysis& a, int i, double x) {
+  const std::vector<double>& t = a.t;
+  const std::vector<double>& y = a.step[i];
+  if (x <= t.front()) return y.front();
+  if (x >= t.back()) return y.back();
+  const auto it = std::upper_bound(t.begin(), t.end(), x);
+  const size_t k = static_cast<size_t>(it - t.begin());
+  const double u = (x - t[k - 1]) / (t[k] - t[k - 1]);
+  return y[k - 1] + u * (y[k] - y[k - 1]);
 }
 
 double CrossingTime(const std::vector<double>& t, const std::vector<double>& y,

@@ -94,6 +94,10 @@ struct Analysis {
 
 Analysis RunAnalysis(const AnalysisSetup& setup);
 
+// Model i's unit step (Analysis::step[i]) at time t: linear interpolation,
+// held at the ends.
+double ModelStepAt(const Analysis& a, int i, double t);
+
 // First time y crosses `level` (linear interpolation), NaN if never.
 double CrossingTime(const std::vector<double>& t, const std::vector<double>& y,
                     double level);

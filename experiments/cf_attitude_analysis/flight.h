@@ -1,6 +1,7 @@
 // The real-plant check of cf_attitude_analysis: one Crazyflie in MuJoCo with
 // the firmware cascade (motor lag, full inertia, 500 Hz loops), hovering,
-// then given a roll set-point step through the commander. Logs the measured
+// then given a roll set-point step through the commander; built with the
+// swarm builder (controllers/crazyflie/swarm_builder.h). Logs the measured
 // roll to flight.csv and films the flight.
 #ifndef PG_EXPERIMENTS_CF_ATTITUDE_ANALYSIS_FLIGHT_H_
 #define PG_EXPERIMENTS_CF_ATTITUDE_ANALYSIS_FLIGHT_H_
@@ -16,6 +17,7 @@
 #include "src/io/experiment.h"
 #include "src/io/param_binding.h"
 #include "src/io/shared_params.h"
+#include "src/io/trace.h"
 #include "src/linsys/step_metrics.h"
 
 namespace pg::att {
@@ -50,22 +52,36 @@ struct FlightSample {
   std::array<double, 4> pwm{};
 };
 
+// What the analysis needs of a flight, in memory bounded whatever its
+// length: the samples go to flight.csv (and the step response to
+// step_comparison.csv) as they come; the step metrics are streamed
+// (linsys::StepMetricsStream) and the plots keep a BoundedTrace.
 struct FlightResult {
-  std::vector<FlightSample> samples;  // every physics step
+  std::int64_t samples = 0;  // physics steps flown
   double step_onset = NAN;  // s, first tick the firmware used the new set-point
   double hover_pwm = 0;
   bool completed = false;  // false if interrupted
   std::int64_t video_frames = 0;
-  // roll response after the onset, normalised by the step (t from onset)
-  std::vector<double> step_t, step_y;
+  // roll response after the onset, normalised by the step (t from onset):
+  // t10, t90 (first crossings of 0.1 and 0.9) and the step metrics
+  double t10 = NAN, t90 = NAN;
   linsys::StepMetrics metrics;  // NaN when the step was not reached
   double final_roll_deg = NAN;  // mean over the last 0.1 s
   double max_z_error = NAN;     // m, over the whole flight
+  // for the plots: {t since onset, normalised roll} and {t, roll set-point,
+  // roll, pitch, y, z} (every row of a short flight)
+  BoundedTrace step{2};
+  BoundedTrace trace{6};
 };
 
-// Flies `setup` for ctx.duration seconds; writes flight.csv and (unless
-// --no-video) cf_attitude_step.mp4 into ctx.folder.
-FlightResult FlyRollStep(const FlightSetup& setup, RunContext& ctx);
+struct Analysis;
+
+// Flies `setup` for ctx.duration seconds on the run loop; writes
+// flight.csv, step_comparison.csv (the flight's roll after the onset beside
+// every model of `analysis`) and (unless --no-video) cf_attitude_step.mp4
+// into ctx.folder.
+FlightResult FlyRollStep(const FlightSetup& setup, const Analysis& analysis,
+                         RunContext& ctx);
 
 }  // namespace pg::att
 

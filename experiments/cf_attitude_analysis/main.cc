@@ -52,10 +52,10 @@ void Run(RunContext& ctx) {
   const att::FlightSetup flight_setup = att::FlightSetupFromParams(
       ctx.params, att::FirmwareGains(setup), setup.crazyflie.mass_kg,
       setup.crazyflie.motor_tau_s);
-  const att::FlightResult flight = att::FlyRollStep(flight_setup, ctx);
+  const att::FlightResult flight =
+      att::FlyRollStep(flight_setup, analysis, ctx);
   ctx.metrics["flight"] = att::FlightMetrics(flight_setup, flight);
   if (ctx.video) ctx.metrics["video_frames"] = flight.video_frames;
-  att::WriteComparisonCsv(analysis, flight_setup, flight, ctx.folder);
 
   // report and plots
   att::WriteReport(analysis, flight_setup, flight, ctx.folder, ctx.metrics);
@@ -84,6 +84,9 @@ int main(int argc, char** argv) {
       "gain, each compared with the seed (attitude_chain.md); Bode and step "
       "plots (seed figures 8, 10, 11); and a roll set-point step flown by the "
       "MuJoCo Crazyflie with the firmware cascade, overlaid on the models.",
-      3.0, pg::Declare, /*declares_shared_blocks=*/true, pg::Validate};
+      3.0,
+      pg::Declare,
+      /*declares_shared_blocks=*/true,
+      pg::Validate};
   return pg::RunExperiment(argc, argv, spec, pg::Run);
 }

@@ -1,5 +1,4 @@
 // CSVs and plots of cf_attitude_analysis (declared in report.h).
-#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -10,17 +9,6 @@
 
 namespace pg::att {
 namespace {
-
-// model i's unit step at time t (linear interpolation, held at the ends)
-double Interp(const std::vector<double>& t, const std::vector<double>& y,
-              double x) {
-  if (x <= t.front()) return y.front();
-  if (x >= t.back()) return y.back();
-  const auto it = std::upper_bound(t.begin(), t.end(), x);
-  const size_t k = static_cast<size_t>(it - t.begin());
-  const double u = (x - t[k - 1]) / (t[k] - t[k - 1]);
-  return y[k - 1] + u * (y[k] - y[k - 1]);
-}
 
 PlotSeries ModelStep(const Analysis& a, int i, double scale, int dash,
                      double t_max) {
@@ -60,22 +48,6 @@ void WriteAnalysisCsvs(const Analysis& a, RunFolder& folder) {
     step.Log(row);
   }
   step.Close();
-}
-
-void WriteComparisonCsv(const Analysis& a, const FlightSetup& s,
-                        const FlightResult& f, RunFolder& folder) {
-  std::vector<std::string> cols{"t_since_step", "flight_roll_deg"};
-  for (int i = 0; i < kModelCount; ++i) cols.push_back(ModelKey(i) + "_deg");
-  CsvLog log(folder.Path("step_comparison.csv"), cols);
-  std::vector<double> row;
-  for (size_t k = 0; k < f.step_t.size(); ++k) {
-    row = {f.step_t[k], s.roll_step_deg * f.step_y[k]};
-    for (int i = 0; i < kModelCount; ++i) {
-      row.push_back(s.roll_step_deg * Interp(a.t, a.step[i], f.step_t[k]));
-    }
-    log.Log(row);
-  }
-  log.Close();
 }
 
 void WritePlots(const Analysis& a, const FlightSetup& s, const FlightResult& f,
@@ -118,12 +90,13 @@ void WritePlots(const Analysis& a, const FlightSetup& s, const FlightResult& f,
   SavePlot(f11, folder.Path("plots/step_second_order.png"));
 
   // the real plant against the models, from the step onset
-  const double t_end = f.step_t.empty() ? tf : std::min(tf, f.step_t.back());
+  const std::vector<double>& step_t = f.step.column(0);
+  const double t_end = step_t.empty() ? tf : std::min(tf, step_t.back());
   PlotSeries flight{
       "MuJoCo Crazyflie, firmware cascade (measured roll)", {}, {}, "lines", 1};
-  for (size_t k = 0; k < f.step_t.size(); ++k) {
-    flight.x.push_back(f.step_t[k]);
-    flight.y.push_back(s.roll_step_deg * f.step_y[k]);
+  for (size_t k = 0; k < step_t.size(); ++k) {
+    flight.x.push_back(step_t[k]);
+    flight.y.push_back(s.roll_step_deg * f.step.column(1)[k]);
   }
   PlotSeries sp{"roll set-point",
                 {0.0, t_end},
@@ -145,18 +118,13 @@ void WritePlots(const Analysis& a, const FlightSetup& s, const FlightResult& f,
   PlotSeries rsp{"roll set-point", {}, {}, "lines", 2};
   PlotSeries roll{"roll", {}, {}}, pitch{"pitch", {}, {}, "lines", 3};
   PlotSeries y{"y", {}, {}}, z{"z - hover height", {}, {}};
-  for (const FlightSample& v : f.samples) {
-    rsp.x.push_back(v.t);
-    rsp.y.push_back(v.roll_sp);
-    roll.x.push_back(v.t);
-    roll.y.push_back(v.roll);
-    pitch.x.push_back(v.t);
-    pitch.y.push_back(v.pitch);
-    y.x.push_back(v.t);
-    y.y.push_back(v.y);
-    z.x.push_back(v.t);
-    z.y.push_back(1e3 * (v.z - s.hover_z));
-  }
+  const BoundedTrace& v = f.trace;  // t, roll_sp, roll, pitch, y, z
+  rsp.x = roll.x = pitch.x = y.x = z.x = v.column(0);
+  rsp.y = v.column(1);
+  roll.y = v.column(2);
+  pitch.y = v.column(3);
+  y.y = v.column(4);
+  for (const double zk : v.column(5)) z.y.push_back(1e3 * (zk - s.hover_z));
   PlotFigure att{
       "Flight: attitude", "t [s]", "angle [deg]", {rsp, roll, pitch}};
   PlotFigure side{"Flight: sideways drift (the tilt accelerates the drone)",

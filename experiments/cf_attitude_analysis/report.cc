@@ -106,9 +106,7 @@ void WriteRealPlantSection(const Analysis& a, const FlightSetup& s,
        << F(m.rise_time, 4) << " | " << F(m.overshoot_pct, 2) << " | "
        << F(m.peak_time, 3) << " | " << F(m.settling_time, 3) << " |\n";
   };
-  row("**MuJoCo flight (measured roll)**",
-      CrossingTime(f.step_t, f.step_y, 0.1),
-      CrossingTime(f.step_t, f.step_y, 0.9), f.metrics);
+  row("**MuJoCo flight (measured roll)**", f.t10, f.t90, f.metrics);
   for (int i = 0; i < kModelCount; ++i) {
     row(ModelName(i), CrossingTime(a.t, a.step[i], 0.1),
         CrossingTime(a.t, a.step[i], 0.9), a.step_metrics[i]);
@@ -227,15 +225,15 @@ json AnalysisMetrics(const Analysis& a) {
 
 json FlightMetrics(const FlightSetup& s, const FlightResult& f) {
   json j = Step(f.metrics);
-  j["t10_s"] = CrossingTime(f.step_t, f.step_y, 0.1);
-  j["t90_s"] = CrossingTime(f.step_t, f.step_y, 0.9);
+  j["t10_s"] = f.t10;
+  j["t90_s"] = f.t90;
   j["roll_step_deg"] = s.roll_step_deg;
   j["setpoint_path"] = s.path;
   j["step_onset_s"] = f.step_onset;
   j["final_roll_deg"] = f.final_roll_deg;
   j["max_z_error_m"] = f.max_z_error;
   j["hover_pwm"] = f.hover_pwm;
-  j["samples"] = f.samples.size();
+  j["samples"] = f.samples;
   return j;
 }
 

@@ -17,11 +17,9 @@ namespace pg::att {
 nlohmann::json AnalysisMetrics(const Analysis& a);
 nlohmann::json FlightMetrics(const FlightSetup& s, const FlightResult& f);
 
-// bode.csv and step_models.csv (one column per model), and
-// step_comparison.csv (flight roll and the models on the flight's samples).
+// bode.csv and step_models.csv (one column per model); the flight writes
+// step_comparison.csv as it flies (flight.h).
 void WriteAnalysisCsvs(const Analysis& a, RunFolder& folder);
-void WriteComparisonCsv(const Analysis& a, const FlightSetup& s,
-                        const FlightResult& f, RunFolder& folder);
 
 // plots/*.png
 void WritePlots(const Analysis& a, const FlightSetup& s, const FlightResult& f,

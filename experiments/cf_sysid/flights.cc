@@ -7,6 +7,7 @@
 #include "controllers/crazyflie/firmware.h"
 #include "controllers/crazyflie/params.h"
 #include "controllers/crazyflie/pwm_motors.h"
+#include "controllers/crazyflie/swarm_builder.h"
 #include "src/io/interrupt.h"
 #include "src/sim/model.h"
 #include "src/sim/simulation.h"
@@ -24,25 +25,29 @@ double PwmForThrust(const std::array<double, 3>& map, double f) {
   return std::clamp(p, 0.0, cf::kPwmMax);
 }
 
-// the drone on `plant` at `z`, the firmware driving its PWM motors, the
+// the drone on `plant` at `z` through the swarm builder: the full plant,
+// the firmware `fc` (its seeds as given) driving the PWM motors, the
 // motors' lag states at the model's hover thrust; `truth` gets the plant
 // as compiled
-std::unique_ptr<Simulation> MakeFlight(
-    double z, double dt, std::shared_ptr<cf::CrazyflieFirmware> fw,
-    const cf::PlantParams& plant, cf::PlantParams* truth) {
-  cf::SwarmConfig sc;
-  cf::ApplyPlantParams(plant, sc);
-  sc.drones = {cf::DroneSpec{}};
-  sc.drones[0].pos = {0.0, 0.0, z};
-  sc.timestep = dt;
-  auto sim = std::make_unique<Simulation>(
-      LoadModelString(cf::CrazyflieMjcf(sc), "cf_sysid_flight"));
-  sim->AddController(fw);
-  sim->AddController(std::make_shared<cf::PwmMotorDriver>(
-      0, dt, [fw] { return fw->motor_pwm(); }));
-  sim->Start();
-  const mjModel* m = sim->model();
-  mjData* d = sim->data();
+std::unique_ptr<cf::Swarm> MakeFlight(double z, const cf::FirmwareConfig& fc,
+                                      const cf::PlantParams& plant,
+                                      cf::PlantParams* truth) {
+  cf::SwarmSpec spec;
+  spec.name = "cf_sysid_flight";
+  cf::ApplyPlantParams(plant, spec.model);
+  spec.model.drones = {cf::DroneSpec{}};
+  spec.model.drones[0].pos = {0.0, 0.0, z};
+  spec.model.timestep = fc.period_s;
+  spec.plant = cf::PlantKind::kFull;
+  spec.firmware = fc;
+  spec.stream_seeds = false;
+  auto swarm = std::make_unique<cf::Swarm>(spec);
+  const cf::CrazyflieFirmware* fw = &swarm->firmware(0);
+  swarm->AddAfterFirmware(std::make_shared<cf::PwmMotorDriver>(
+      0, fc.period_s, [fw] { return fw->motor_pwm(); }));
+  swarm->Start();
+  const mjModel* m = swarm->model();
+  mjData* d = swarm->sim().data();
   *truth = cf::ModelPlantParams(m, 0);
   // the simulated world's initial state (not the host's knowledge)
   const double hover =
@@ -52,7 +57,7 @@ std::unique_ptr<Simulation> MakeFlight(
   motors.Command(d, {hover, hover, hover, hover});
   motors.Settle(m, d);
   mj_forward(m, d);
-  return sim;
+  return swarm;
 }
 
 double RollDeg(const mjData* d) {
@@ -95,9 +100,10 @@ AttitudeRecord RunAttitudeFlight(const AttitudeFlightConfig& cfg) {
   cf::FirmwareConfig fc;
   fc.period_s = cfg.timestep;
   fc.positioning.noise = false;  // attitude mode: positions are not used
-  auto fw = std::make_shared<cf::CrazyflieFirmware>(fc);
   AttitudeRecord r;
-  auto sim = MakeFlight(1.0, cfg.timestep, fw, cfg.plant, &r.truth);
+  const auto swarm = MakeFlight(1.0, fc, cfg.plant, &r.truth);
+  Simulation* sim = &swarm->sim();
+  cf::CrazyflieFirmware* fw = &swarm->firmware(0);
   const mjModel* m = sim->model();
   mjData* d = sim->data();
   std::unique_ptr<Recorder> video;
@@ -166,9 +172,10 @@ HoverRecord RunHoverFlight(const HoverFlightConfig& cfg) {
   fc.positioning.noise = cfg.positioning_noise;
   fc.positioning.noise_std_m = cfg.positioning_sigma;
   fc.positioning.seed = cfg.seed;
-  auto fw = std::make_shared<cf::CrazyflieFirmware>(fc);
   HoverRecord r;
-  auto sim = MakeFlight(1.0, cfg.timestep, fw, cfg.plant, &r.truth);
+  const auto swarm = MakeFlight(1.0, fc, cfg.plant, &r.truth);
+  Simulation* sim = &swarm->sim();
+  cf::CrazyflieFirmware* fw = &swarm->firmware(0);
   const mjData* d = sim->data();
   fw->commander().send_position_setpoint(0.0, 0.0, 1.0, 0.0);
   const auto every = static_cast<long>(std::llround(0.01 / cfg.timestep));

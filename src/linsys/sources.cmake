@@ -6,4 +6,5 @@ list(APPEND PG_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/balance.cc
   ${CMAKE_CURRENT_LIST_DIR}/riccati.cc
   ${CMAKE_CURRENT_LIST_DIR}/step_metrics.cc
+  ${CMAKE_CURRENT_LIST_DIR}/step_stream.cc
   ${CMAKE_CURRENT_LIST_DIR}/attitude_chain.cc)

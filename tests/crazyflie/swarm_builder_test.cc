@@ -6,6 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
+#include <memory>
 #include <string>
 
 #include "controllers/crazyflie/flight_controller.h"
@@ -78,6 +80,64 @@ TEST(SwarmBuilder, MotorBankHoldsThrustOnBothPlants) {
     EXPECT_DOUBLE_EQ(
         swarm.motors().Thrust(swarm.model(), swarm.sim().data(), 0, 2), 0.0);
   }
+}
+
+// A controller added with AddAfterFirmware runs after the firmware in the
+// same physics step: it sees the PWM the firmware just computed.
+class PwmSpy : public Controller {
+ public:
+  explicit PwmSpy(const Swarm& s) : swarm_(s) {}
+  std::string name() const override { return "pwm_spy"; }
+  double period() const override { return swarm_.sim().timestep(); }
+  void Bind(const mjModel*) override {}
+  void Compute(const mjModel*, mjData*) override {
+    seen = swarm_.firmware(0).motor_pwm();
+    ticks = swarm_.firmware(0).ticks();
+  }
+  std::array<double, 4> seen{};
+  long ticks = -1;
+
+ private:
+  const Swarm& swarm_;
+};
+
+TEST(SwarmBuilder, AfterFirmwareControllersRunAfterItInTheSameStep) {
+  SwarmSpec spec = Spec(1, PlantKind::kFull);
+  spec.aero = {};
+  Swarm swarm(spec);
+  auto spy = std::make_shared<PwmSpy>(swarm);
+  swarm.AddAfterFirmware(spy);
+  swarm.Start();
+  swarm.firmware(0).commander().send_setpoint(0.0, 0.0, 0.0, 40000.0);
+  for (int k = 0; k < 20; ++k) {
+    swarm.sim().Step();
+    // the firmware's tick of this step is already counted and its PWM set
+    EXPECT_EQ(spy->ticks, swarm.firmware(0).ticks());
+    EXPECT_EQ(spy->seen, swarm.firmware(0).motor_pwm());
+  }
+  EXPECT_GT(spy->seen[0], 0.0);
+  EXPECT_THROW(swarm.AddAfterFirmware(spy), Error);
+}
+
+// stream_seeds = false keeps the template's positioning seed: the noisy
+// estimate then does not depend on the spec's seed (with streamed seeds it
+// does).
+TEST(SwarmBuilder, TemplateSeedsAreKeptWhenNotStreamed) {
+  auto estimate_x = [](bool stream, std::uint64_t seed) {
+    SwarmSpec spec = Spec(1, PlantKind::kLean);
+    spec.aero = {};
+    spec.seed = seed;
+    spec.stream_seeds = stream;
+    spec.firmware.positioning.noise = true;
+    spec.firmware.positioning.seed = 77;
+    Swarm swarm(spec);
+    swarm.Start();
+    swarm.firmware(0).commander().send_position_setpoint(0.0, 0.0, 1.0, 0.0);
+    for (int k = 0; k < 200; ++k) swarm.sim().Step();
+    return swarm.firmware(0).estimate().position[0];
+  };
+  EXPECT_EQ(estimate_x(false, 1), estimate_x(false, 2));
+  EXPECT_NE(estimate_x(true, 1), estimate_x(true, 2));
 }
 
 TEST(FlightControllerSeam, PidIsTheFirstEntryAndUnknownNamesAreRejected) {

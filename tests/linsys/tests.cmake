@@ -4,6 +4,7 @@ pg_add_test(linsys_test
   ${CMAKE_CURRENT_LIST_DIR}/balance_test.cc
   ${CMAKE_CURRENT_LIST_DIR}/riccati_test.cc
   ${CMAKE_CURRENT_LIST_DIR}/step_metrics_test.cc
+  ${CMAKE_CURRENT_LIST_DIR}/step_stream_test.cc
   ${CMAKE_CURRENT_LIST_DIR}/attitude_chain_test.cc)
 
 # pg_linsys and pg_fit on their own: a program linked with only one of them
