@@ -65,6 +65,85 @@ const BallPrediction* PlanPrediction(const ThrowResult& r, size_t i,
   return seed ? &r.planning[i].seed : &r.planning[i].fit;
 }
 
+// throws.csv: the columns and one throw's row
+std::vector<std::string> ThrowColumns() {
+  return {"throw",
+          "vx0_mps",
+          "vz0_mps",
+          "spin_y_radps",
+          "cross_t_s",
+          "cross_z_m",
+          "err_fit_t1_m",
+          "err_fit_t2_m",
+          "err_seed_t1_m",
+          "err_seed_t2_m",
+          "detection_rate",
+          "hit",
+          "hit_t_s",
+          "contact_offset_m",
+          "distance_at_predicted_m",
+          "rmse_combined_deg",
+          "out_vx_mps",
+          "out_vz_mps",
+          "lands_on_table",
+          "landing_x_m",
+          "ik_error_m",
+          "late",
+          "class",
+          "reach_error_m",
+          "vy0_mps",
+          "spin_z_radps",
+          "cross_y_m",
+          "true_cd",
+          "true_cl",
+          "fit_cd_t2",
+          "err_fit_t1_y_m",
+          "err_fit_t2_y_m"};
+}
+
+std::vector<double> ThrowRow(const ThrowResult& r) {
+  auto err = [&](size_t i, bool seed) {
+    const BallPrediction* p = PlanPrediction(r, i, seed);
+    return p ? ErrorOf(r, *p).position : NAN;
+  };
+  auto err_y = [&](size_t i) {
+    const BallPrediction* p = PlanPrediction(r, i, false);
+    return p && p->ok && r.crosses ? p->pos[1] - r.truth_cross.pos[1] : NAN;
+  };
+  return {double(r.spec.index),
+          r.spec.start.vel[0],
+          r.spec.start.vel[2],
+          r.spec.spin[1],
+          r.truth_cross.t,
+          r.truth_cross.pos[2],
+          err(0, false),
+          err(1, false),
+          err(0, true),
+          err(1, true),
+          r.frames_in_view ? double(r.detections) / r.frames_in_view : NAN,
+          r.hit ? 1.0 : 0.0,
+          r.hit_time,
+          r.contact_offset,
+          r.distance_at_predicted,
+          r.rmse.Combined(3) * kRad2Deg,
+          r.out_vel[0],
+          r.out_vel[2],
+          r.lands_on_table ? 1.0 : 0.0,
+          r.landing[0],
+          r.planning.empty() ? NAN : r.planning.back().plan.ik.position_error,
+          r.planning.empty() ? NAN : double(r.planning.back().plan.stretched),
+          double(static_cast<int>(r.kind)),
+          r.reach_error,
+          r.spec.start.vel[1],
+          r.spec.spin[2],
+          r.truth_cross.pos[1],
+          r.spec.aero.drag_coefficient,
+          r.spec.aero.lift_coefficient,
+          r.planning.size() > 1 ? r.planning[1].fit_drag : NAN,
+          err_y(0),
+          err_y(1)};
+}
+
 }  // namespace
 
 PredictionError ErrorOf(const ThrowResult& r, const BallPrediction& p) {
@@ -135,92 +214,22 @@ void ArmRow(int throw_index, const ArmRecord& a, std::vector<double>& row) {
 
 void WriteThrowsCsv(const std::string& path,
                     const std::vector<ThrowResult>& rs) {
-  CsvLog log(path, {"throw",
-                    "vx0_mps",
-                    "vz0_mps",
-                    "spin_y_radps",
-                    "cross_t_s",
-                    "cross_z_m",
-                    "err_fit_t1_m",
-                    "err_fit_t2_m",
-                    "err_seed_t1_m",
-                    "err_seed_t2_m",
-                    "detection_rate",
-                    "hit",
-                    "hit_t_s",
-                    "contact_offset_m",
-                    "distance_at_predicted_m",
-                    "rmse_combined_deg",
-                    "out_vx_mps",
-                    "out_vz_mps",
-                    "lands_on_table",
-                    "landing_x_m",
-                    "ik_error_m",
-                    "late",
-                    "class",
-                    "reach_error_m",
-                    "vy0_mps",
-                    "spin_z_radps",
-                    "cross_y_m",
-                    "true_cd",
-                    "true_cl",
-                    "fit_cd_t2",
-                    "err_fit_t1_y_m",
-                    "err_fit_t2_y_m"});
-  for (const auto& r : rs) {
-    auto err = [&](size_t i, bool seed) {
-      const BallPrediction* p = PlanPrediction(r, i, seed);
-      return p ? ErrorOf(r, *p).position : NAN;
-    };
-    auto err_y = [&](size_t i) {
-      const BallPrediction* p = PlanPrediction(r, i, false);
-      return p && p->ok && r.crosses ? p->pos[1] - r.truth_cross.pos[1] : NAN;
-    };
-    log.Log(
-        {double(r.spec.index),
-         r.spec.start.vel[0],
-         r.spec.start.vel[2],
-         r.spec.spin[1],
-         r.truth_cross.t,
-         r.truth_cross.pos[2],
-         err(0, false),
-         err(1, false),
-         err(0, true),
-         err(1, true),
-         r.frames_in_view ? double(r.detections) / r.frames_in_view : NAN,
-         r.hit ? 1.0 : 0.0,
-         r.hit_time,
-         r.contact_offset,
-         r.distance_at_predicted,
-         r.rmse.Combined(3) * kRad2Deg,
-         r.out_vel[0],
-         r.out_vel[2],
-         r.lands_on_table ? 1.0 : 0.0,
-         r.landing[0],
-         r.planning.empty() ? NAN : r.planning.back().plan.ik.position_error,
-         r.planning.empty() ? NAN : double(r.planning.back().plan.stretched),
-         double(static_cast<int>(r.kind)),
-         r.reach_error,
-         r.spec.start.vel[1],
-         r.spec.spin[2],
-         r.truth_cross.pos[1],
-         r.spec.aero.drag_coefficient,
-         r.spec.aero.lift_coefficient,
-         r.planning.size() > 1 ? r.planning[1].fit_drag : NAN,
-         err_y(0),
-         err_y(1)});
-  }
+  CsvLog log(path, ThrowColumns());
+  for (const auto& r : rs) log.Log(ThrowRow(r));
   log.Close();
 }
 
-void SummarizeThrows(const std::vector<ThrowResult>& rs,
-                     const std::string& design, nlohmann::json& metrics) {
+namespace {
+
+// what the figures need of the throws, accumulated throw by throw
+struct Tally {
   int hits = 0, in_view = 0, found = 0, on_table = 0;
   int classes[5] = {}, hits_reachable = 0;
-  arm::TrackingRmse all;
+  // planning prediction errors [t1, t2][fit, seed]: position, |time|
   std::vector<double> e[2][2], te[2][2], dist, offset;
   nlohmann::json per = nlohmann::json::array();
-  for (const auto& r : rs) {
+
+  void Add(const ThrowResult& r) {
     hits += r.hit;
     ++classes[static_cast<int>(r.kind)];
     if (r.kind == ThrowClass::kReachable) hits_reachable += r.hit;
@@ -251,7 +260,10 @@ void SummarizeThrows(const std::vector<ThrowResult>& rs,
                             ? NAN
                             : r.planning.back().plan.ik.position_error}});
   }
-  // the overall RMSE from the per-throw sums (equal weight per sample)
+};
+
+// the overall RMSE from the per-throw sums (equal weight per sample)
+nlohmann::json OverallRmse(const std::vector<ThrowResult>& rs) {
   double sum_sq[arm::kNumJoints] = {};
   int samples = 0;
   for (const auto& r : rs) {
@@ -268,41 +280,58 @@ void SummarizeThrows(const std::vector<ThrowResult>& rs,
     if (j < 3) combined += v * v;
   }
   rmse["combined_q1_q3"] = std::sqrt(combined);
-  const int n = static_cast<int>(rs.size());
-  metrics["throws"] = n;
-  metrics["design"] = design;
-  metrics["hits"] = hits;
-  metrics["hit_rate"] = n ? double(hits) / n : NAN;
-  // throws the arm can reach, the rest reported apart from misses
-  nlohmann::json cls = nlohmann::json::object();
-  for (int c = 0; c < 5; ++c)
-    cls[ThrowClassName(static_cast<ThrowClass>(c))] = classes[c];
-  metrics["throw_classes"] = cls;
-  const int reachable = classes[0];
-  metrics["hits_reachable"] = hits_reachable;
-  metrics["misses_reachable"] = reachable - hits_reachable;
-  metrics["hit_rate_reachable"] =
-      reachable ? double(hits_reachable) / reachable : NAN;
-  metrics["returns_on_table"] = on_table;
-  metrics["detection_rate"] = in_view ? double(found) / in_view : NAN;
-  metrics["frames_in_view"] = in_view;
+  return rmse;
+}
+
+void PutPredictionErrors(const Tally& t, nlohmann::json& metrics) {
   const char* names[2] = {"fit", "seed"};
   for (int s = 0; s < 2; ++s) {
     for (int i = 0; i < 2; ++i) {
       const std::string k =
           std::string("prediction_") + names[s] + "_t" + std::to_string(i + 1);
-      metrics[k + "_mean_error_m"] = Mean(e[i][s]);
-      metrics[k + "_max_error_m"] = Max(e[i][s]);
-      metrics[k + "_p95_error_m"] = P95(e[i][s]);
-      metrics[k + "_mean_time_error_s"] = Mean(te[i][s]);
+      metrics[k + "_mean_error_m"] = Mean(t.e[i][s]);
+      metrics[k + "_max_error_m"] = Max(t.e[i][s]);
+      metrics[k + "_p95_error_m"] = P95(t.e[i][s]);
+      metrics[k + "_mean_time_error_s"] = Mean(t.te[i][s]);
     }
   }
-  metrics["paddle_ball_distance_at_predicted_mean_m"] = Mean(dist);
-  metrics["paddle_ball_distance_at_predicted_max_m"] = Max(dist);
-  metrics["contact_offset_mean_m"] = Mean(offset);
-  metrics["joint_rmse_deg"] = rmse;
-  metrics["per_throw"] = per;
+  metrics["paddle_ball_distance_at_predicted_mean_m"] = Mean(t.dist);
+  metrics["paddle_ball_distance_at_predicted_max_m"] = Max(t.dist);
+  metrics["contact_offset_mean_m"] = Mean(t.offset);
 }
+
+}  // namespace
+
+void SummarizeThrows(const std::vector<ThrowResult>& rs,
+                     const std::string& design, nlohmann::json& metrics) {
+  Tally t;
+  for (const auto& r : rs) t.Add(r);
+  const int n = static_cast<int>(rs.size());
+  metrics["throws"] = n;
+  metrics["design"] = design;
+  metrics["hits"] = t.hits;
+  metrics["hit_rate"] = n ? double(t.hits) / n : NAN;
+  // throws the arm can reach, the rest reported apart from misses
+  nlohmann::json cls = nlohmann::json::object();
+  for (int c = 0; c < 5; ++c)
+    cls[ThrowClassName(static_cast<ThrowClass>(c))] = t.classes[c];
+  metrics["throw_classes"] = cls;
+  const int reachable = t.classes[0];
+  metrics["hits_reachable"] = t.hits_reachable;
+  metrics["misses_reachable"] = reachable - t.hits_reachable;
+  metrics["hit_rate_reachable"] =
+      reachable ? double(t.hits_reachable) / reachable : NAN;
+  metrics["returns_on_table"] = t.on_table;
+  metrics["detection_rate"] = t.in_view ? double(t.found) / t.in_view : NAN;
+  metrics["frames_in_view"] = t.in_view;
+  PutPredictionErrors(t, metrics);
+  metrics["joint_rmse_deg"] = OverallRmse(rs);
+  metrics["per_throw"] = t.per;
+}
+
+namespace {
+void SaveJointPlots(const ThrowResult& r, const std::string& joints_png);
+}  // namespace
 
 void SavePingpongPlots(const ThrowResult& r, const std::string& predictions_png,
                        const std::string& joints_png) {
@@ -348,7 +377,13 @@ void SavePingpongPlots(const ThrowResult& r, const std::string& predictions_png,
               "z at x_arm [m]",
               {pz, tz}}},
             predictions_png);
-  // joint tracking q1..q4
+  SaveJointPlots(r, joints_png);
+}
+
+namespace {
+
+// joint tracking q1..q4
+void SaveJointPlots(const ThrowResult& r, const std::string& joints_png) {
   std::vector<PlotFigure> figs;
   for (int j = 0; j < 4; ++j) {
     PlotSeries ref{JointLabel(j + 1) + " reference", {}, {}, "lines", 2};
@@ -367,4 +402,5 @@ void SavePingpongPlots(const ThrowResult& r, const std::string& predictions_png,
   SavePlots(figs, joints_png);
 }
 
+}  // namespace
 }  // namespace pg
