@@ -15,3 +15,9 @@ pg_add_bench(bench_crazyflie crazyflie_bench.cc)
 include(vision.cmake OPTIONAL)
 pg_add_bench(bench_hunt hunt_bench.cc)
 target_link_libraries(bench_hunt PRIVATE pg_hunt)
+# peak RSS of every experiment at two run lengths (a driver, not a
+# Google Benchmark): bench_memory build/bin
+add_executable(bench_memory memory_bench.cc)
+target_compile_options(bench_memory PRIVATE ${PG_WARNINGS})
+set_target_properties(bench_memory PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${CMAKE_BINARY_DIR}/bench)

@@ -20,6 +20,8 @@ echo "== video: render-only vs render + encode, 640x480 with shadows"
 ./build/bench/bench_video speed 150
 echo "== video: memory over a long 1920x1200 recording"
 ./build/bench/bench_video memory 1500
+echo "== memory of every experiment at two run lengths"
+./build/bench/bench_memory build/bin
 for extra in build/bench/bench_tracker; do
   if [ -x "$extra" ]; then echo "== $(basename "$extra")"; "$extra"; fi
 done

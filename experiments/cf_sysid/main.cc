@@ -6,7 +6,9 @@
 // compared with the seed's analytic reductions. Noise-free, noisy and
 // outlier-corrupted data; a markdown table, metrics, plots and an MP4.
 #include "experiments/cf_sysid/parts.h"
+#include "src/io/csv_log.h"
 #include "src/io/experiment.h"
+#include "src/sim/error.h"
 
 namespace pg {
 namespace {
@@ -18,6 +20,19 @@ void Run(RunContext& ctx) {
   sysid::RunAttitudePart(ctx, tables, mass, maps.clean);
   ctx.folder.WriteText("sysid_table.md",
                        sysid::TableMarkdown(tables, ctx.params));
+}
+
+// The fits need the whole attitude flight (48 bytes per physics step):
+// its length is bounded so that it fits in memory.
+void Validate(const ParamSet& p) {
+  constexpr double kMaxFlight = 3600.0;  // s: about 170 MB of records
+  const double d = p.GetDouble("run.duration_s");
+  if (d > kMaxFlight) {
+    throw Error("parameter 'run.duration_s': " + FormatDouble(d) +
+                " s; cf_sysid keeps its attitude flight for the fits, at "
+                "most " +
+                FormatDouble(kMaxFlight) + " s");
+  }
 }
 
 }  // namespace
@@ -32,6 +47,9 @@ int main(int argc, char** argv) {
       "and second-order models (roll steps and chirp) against the seed's "
       "analytic reductions; noise-free, noisy and with outliers. --duration "
       "is the attitude flight's length.",
-      16.0, pg::sysid::DeclareSysidParams, /*declares_shared_blocks=*/true};
+      16.0,
+      pg::sysid::DeclareSysidParams,
+      /*declares_shared_blocks=*/true,
+      pg::Validate};
   return pg::RunExperiment(argc, argv, spec, pg::Run);
 }

@@ -53,45 +53,24 @@ std::vector<double> Corrupted(const std::vector<double>& v,
   return out;
 }
 
-}  // namespace
+// the four fits of the thrust stand: noise-free, noisy, outliers plain,
+// outliers with the robust loss
+struct ThrustFits {
+  fit::FitResult clean, noisy, plain, robust;
+};
 
-Maps RunStandPart(RunContext& ctx, Tables& tables) {
-  const SysidConfig p = SysidParams().Read(ctx.params);
-  ThrustStandConfig sc;
-  sc.plant = p.crazyflie;
-  sc.dt = p.stand_timestep_s;
-  sc.hold_s = p.stand_hold_s;
-  const StandRecord rec = RunThrustStand(sc);
-  const double sig = p.force_sigma_n;
-  const fit::NoiseSpec white{sig, 0.0, 0.0};
-  const fit::NoiseSpec spiky{sig, p.outlier_fraction, sig * p.outlier_sigmas};
-  // the same white noise in both corrupted records; outliers on top
-  std::vector<int> outliers;
-  const auto noisy = Corrupted(rec.value, white, ctx.seed, "stand_force");
-  const auto spikes =
-      Corrupted(rec.value, spiky, ctx.seed, "stand_force", &outliers);
-  const fit::FitResult clean = FitThrustStand(rec.input, rec.t, rec.value, sig);
-  const fit::FitResult fn = FitThrustStand(rec.input, rec.t, noisy, sig);
-  const fit::FitResult fp = FitThrustStand(rec.input, rec.t, spikes, sig);
-  const fit::FitResult fr =
-      FitThrustStand(rec.input, rec.t, spikes, sig, RobustLoss(p));
-  PutFit(ctx.metrics, "thrust_stand_noise_free", clean, true);
-  PutFit(ctx.metrics, "thrust_stand_noisy", fn, false);
-  PutFit(ctx.metrics, "thrust_stand_outliers_plain", fp, false);
-  PutFit(ctx.metrics, "thrust_stand_outliers_robust", fr, false);
-  ctx.metrics["thrust_stand_outliers"] = outliers.size();
-
-  // the truth is the model that ran; the actuator's tau behind the recorded
-  // (Euler-integrated) response
+// the truth is the model that ran; the table shows the actuator's tau
+// behind the recorded (Euler-integrated) response beside the corrected one
+void ThrustTable(RunContext& ctx, Tables& tables, const StandRecord& rec,
+                 double dt, const ThrustFits& f) {
   const cf::PlantParams& truth_plant = rec.truth;
   const double tau_eff_true =
-      -sc.dt / std::log(1.0 - sc.dt / truth_plant.motor_tau_s);
+      -dt / std::log(1.0 - dt / truth_plant.motor_tau_s);
   auto tau_cell = [&](const fit::FitResult& r, bool scaled) {
     const int i = r.Index("tau");
-    return Pm(EulerFilterTau(r.value[i], sc.dt),
+    return Pm(EulerFilterTau(r.value[i], dt),
               scaled ? r.ScaledStddev(i) : r.stddev[i]);
   };
-  const char* loss = LossName(RobustLoss(p).loss);
   for (const char* name : {"a", "b", "c", "tau"}) {
     const std::string n = name;
     const double truth = n == "a"   ? truth_plant.thrust_a
@@ -102,21 +81,50 @@ Maps RunStandPart(RunContext& ctx, Tables& tables) {
         n == "tau" ? "motor lag, recorded tau_eff [s]" : "thrust map " + n;
     char tb[32];
     std::snprintf(tb, sizeof(tb), "%.7g", truth);
-    tables.physical.push_back({label, tb, Cell(clean, n, true),
-                               Cell(fn, n, false), Cell(fp, n, false),
-                               Cell(fr, n, false)});
+    tables.physical.push_back({label, tb, Cell(f.clean, n, true),
+                               Cell(f.noisy, n, false), Cell(f.plain, n, false),
+                               Cell(f.robust, n, false)});
   }
   tables.physical.push_back({"motor lag tau [s] (Euler-corrected)",
                              FormatDouble(truth_plant.motor_tau_s),
-                             tau_cell(clean, true), tau_cell(fn, false),
-                             tau_cell(fp, false), tau_cell(fr, false)});
-  ctx.metrics["motor_tau_noise_free_s"] = EulerFilterTau(clean.value[3], sc.dt);
-  ctx.metrics["motor_tau_noisy_s"] = EulerFilterTau(fn.value[3], sc.dt);
+                             tau_cell(f.clean, true), tau_cell(f.noisy, false),
+                             tau_cell(f.plain, false),
+                             tau_cell(f.robust, false)});
+  ctx.metrics["motor_tau_noise_free_s"] = EulerFilterTau(f.clean.value[3], dt);
+  ctx.metrics["motor_tau_noisy_s"] = EulerFilterTau(f.noisy.value[3], dt);
+}
 
-  // log and plots
-  const auto m_clean = StandModel(clean, rec.input, rec.t);
-  const auto m_plain = StandModel(fp, rec.input, rec.t);
-  const auto m_robust = StandModel(fr, rec.input, rec.t);
+// the per-motor map: the model's truth and the two identified ones
+PlotFigure MapFigure(const cf::PlantParams& truth_plant, const ThrustFits& f) {
+  PlotSeries truth_map{"Foerster map (model truth)", {}, {}},
+      clean_map{"identified, noise-free", {}, {}, "lines", 2},
+      noisy_map{"identified, noisy", {}, {}, "lines", 3};
+  for (double q = 0; q <= cf::kPwmMax; q += 655.35) {
+    truth_map.x.push_back(q);
+    const double qt = std::max(q, 1.0);
+    truth_map.y.push_back((truth_plant.thrust_a * qt + truth_plant.thrust_b) *
+                              qt +
+                          truth_plant.thrust_c);
+    const auto a = Map(f.clean), b = Map(f.noisy);
+    clean_map.x.push_back(q);
+    clean_map.y.push_back((a[0] * q + a[1]) * q + a[2]);
+    noisy_map.x.push_back(q);
+    noisy_map.y.push_back((b[0] * q + b[1]) * q + b[2]);
+  }
+  return {"Thrust map per motor",
+          "PWM",
+          "F [N]",
+          {truth_map, clean_map, noisy_map}};
+}
+
+// thrust_stand.csv and its plots
+void ThrustOutputs(RunContext& ctx, const StandRecord& rec,
+                   const std::vector<double>& noisy,
+                   const std::vector<double>& spikes, const ThrustFits& f,
+                   const char* loss) {
+  const auto m_clean = StandModel(f.clean, rec.input, rec.t);
+  const auto m_plain = StandModel(f.plain, rec.input, rec.t);
+  const auto m_robust = StandModel(f.robust, rec.input, rec.t);
   {
     CsvLog log(ctx.folder.Path("thrust_stand.csv"),
                {"t", "pwm", "force", "force_noisy", "force_outliers",
@@ -132,42 +140,27 @@ Maps RunStandPart(RunContext& ctx, Tables& tables) {
                 "t [s]",
                 "F_z [N]",
                 {data, fit_clean}};
-  PlotSeries truth_map{"Foerster map (model truth)", {}, {}},
-      clean_map{"identified, noise-free", {}, {}, "lines", 2},
-      noisy_map{"identified, noisy", {}, {}, "lines", 3};
-  for (double q = 0; q <= cf::kPwmMax; q += 655.35) {
-    truth_map.x.push_back(q);
-    const double qt = std::max(q, 1.0);
-    truth_map.y.push_back((truth_plant.thrust_a * qt + truth_plant.thrust_b) *
-                              qt +
-                          truth_plant.thrust_c);
-    const auto a = Map(clean), b = Map(fn);
-    clean_map.x.push_back(q);
-    clean_map.y.push_back((a[0] * q + a[1]) * q + a[2]);
-    noisy_map.x.push_back(q);
-    noisy_map.y.push_back((b[0] * q + b[1]) * q + b[2]);
-  }
-  PlotFigure f2{"Thrust map per motor",
-                "PWM",
-                "F [N]",
-                {truth_map, clean_map, noisy_map}};
-  SavePlots({f1, f2}, ctx.folder.Path("plots/thrust_stand.png"));
+  SavePlots({f1, MapFigure(rec.truth, f)},
+            ctx.folder.Path("plots/thrust_stand.png"));
   PlotSeries sp{"noisy with outliers", rec.t, spikes, "points"};
   PlotSeries pl{"plain least squares", rec.t, m_plain, "lines"};
   PlotSeries rb{std::string(loss) + " loss", rec.t, m_robust, "lines", 2};
   SavePlot({"Thrust stand with outliers", "t [s]", "F_z [N]", {sp, pl, rb}},
            ctx.folder.Path("plots/thrust_stand_outliers.png"));
+}
 
-  // yaw bearing: kappa with the map identified above
+// yaw bearing: kappa with the maps identified on the thrust stand
+Maps YawStandPart(RunContext& ctx, Tables& tables, const SysidConfig& p,
+                  double dt, const ThrustFits& f) {
   YawStandConfig yc;
-  yc.dt = sc.dt;
+  yc.dt = dt;
   yc.plant = p.crazyflie;
   const StandRecord yaw = RunYawStand(yc);
   const double gsig = p.gyro_sigma_rad_s;
   const auto yaw_noisy =
       Corrupted(yaw.value, {gsig, 0.0, 0.0}, ctx.seed, "gyro");
   const double settle = 0.8;  // > 10 motor time constants
-  const auto map_c = Map(clean), map_n = Map(fn);
+  const auto map_c = Map(f.clean), map_n = Map(f.noisy);
   // the bearing measures kappa / Izz: Izz is told (the nominal value, not
   // the plant's crazyflie.inertia_kg_m2)
   const fit::FitResult kc =
@@ -199,6 +192,38 @@ Maps RunStandPart(RunContext& ctx, Tables& tables) {
   maps.clean = map_c;
   maps.noisy = map_n;
   return maps;
+}
+
+}  // namespace
+
+Maps RunStandPart(RunContext& ctx, Tables& tables) {
+  const SysidConfig p = SysidParams().Read(ctx.params);
+  ThrustStandConfig sc;
+  sc.plant = p.crazyflie;
+  sc.dt = p.stand_timestep_s;
+  sc.hold_s = p.stand_hold_s;
+  const StandRecord rec = RunThrustStand(sc);
+  const double sig = p.force_sigma_n;
+  const fit::NoiseSpec white{sig, 0.0, 0.0};
+  const fit::NoiseSpec spiky{sig, p.outlier_fraction, sig * p.outlier_sigmas};
+  // the same white noise in both corrupted records; outliers on top
+  std::vector<int> outliers;
+  const auto noisy = Corrupted(rec.value, white, ctx.seed, "stand_force");
+  const auto spikes =
+      Corrupted(rec.value, spiky, ctx.seed, "stand_force", &outliers);
+  const ThrustFits f{
+      FitThrustStand(rec.input, rec.t, rec.value, sig),
+      FitThrustStand(rec.input, rec.t, noisy, sig),
+      FitThrustStand(rec.input, rec.t, spikes, sig),
+      FitThrustStand(rec.input, rec.t, spikes, sig, RobustLoss(p))};
+  PutFit(ctx.metrics, "thrust_stand_noise_free", f.clean, true);
+  PutFit(ctx.metrics, "thrust_stand_noisy", f.noisy, false);
+  PutFit(ctx.metrics, "thrust_stand_outliers_plain", f.plain, false);
+  PutFit(ctx.metrics, "thrust_stand_outliers_robust", f.robust, false);
+  ctx.metrics["thrust_stand_outliers"] = outliers.size();
+  ThrustTable(ctx, tables, rec, sc.dt, f);
+  ThrustOutputs(ctx, rec, noisy, spikes, f, LossName(RobustLoss(p).loss));
+  return YawStandPart(ctx, tables, p, sc.dt, f);
 }
 
 double RunHoverPart(RunContext& ctx, Tables& tables, const Maps& maps) {

@@ -39,6 +39,7 @@ set(pg_param_cases
   "cf_attitude_analysis|plant.mass=0.03|'plant.mass' is now 'crazyflie.mass_kg'"
   "cf_sysid|stand.dt=0.001|'stand.dt' is now 'stand.timestep_s'"
   "cf_sysid|sim.integrator=Euler|unknown parameter 'sim.integrator'"
+  "cf_sysid|run.duration_s=4000|parameter 'run.duration_s': 4000 s"
   "pingpong|launcher.speed=5|'launcher.speed' is now 'launcher.speed_m_s'"
   "pingpong|aero.drag_coefficient=0.5|'aero.drag_coefficient' is now 'ball.drag_coefficient'"
   "pingpong|sim.timestep=0.0005|'sim.timestep' is now 'sim.timestep_s'"
