@@ -226,6 +226,10 @@ std::string ModelKey(int index) {
   return kKeys[index];
 }
 
+namespace {
+void StepMetricsAndDelays(Analysis& a);
+}  // namespace
+
 Analysis RunAnalysis(const AnalysisSetup& setup) {
   Analysis a;
   a.setup = setup;
@@ -258,7 +262,17 @@ Analysis RunAnalysis(const AnalysisSetup& setup) {
       linsys::StepResponse(a.plant_informed, setup.step_t_final, setup.step_dt);
   a.step.emplace_back(sp.y.col(0).data(), sp.y.col(0).data() + sp.y.rows());
 
-  // step metrics of every model (the models as AttitudeStep builds them)
+  StepMetricsAndDelays(a);
+  return a;
+}
+
+namespace {
+
+// step metrics of every model (exact and sampled) and the seed's delay
+// measure
+void StepMetricsAndDelays(Analysis& a) {
+  const AnalysisSetup& setup = a.setup;
+  // the models as AttitudeStep builds them
   const linsys::AttitudeChain& ch = a.chain;
   StateSpace second = ch.second_design_output;
   second.c = second.c.topRows(1).eval();
@@ -286,8 +300,9 @@ Analysis RunAnalysis(const AnalysisSetup& setup) {
   a.delay_truncated = linsys::MaxDelayDifference(bf.bode[0], bf.bode[1]);
   a.delay_averaged = linsys::MaxDelayDifference(bf.bode[0], bf.bode[2]);
   a.delay_second = linsys::MaxDelayDifference(bf.bode[0], bf.bode[3]);
-  return a;
 }
+
+}  // namespace
 
 double ModelStepAt(const Analysis& a, int i, double x) {
   const std::vector<double>& t = a.t;

@@ -50,8 +50,9 @@ void WriteAnalysisCsvs(const Analysis& a, RunFolder& folder) {
   step.Close();
 }
 
-void WritePlots(const Analysis& a, const FlightSetup& s, const FlightResult& f,
-                RunFolder& folder) {
+namespace {
+
+void BodePlot(const Analysis& a, RunFolder& folder) {
   // seed figure 8: bode of the full loop and the reduced models
   PlotFigure mag{
       "Bode magnitude: full outer loop vs reduced models (seed fig. 8)",
@@ -71,7 +72,9 @@ void WritePlots(const Analysis& a, const FlightSetup& s, const FlightResult& f,
     ph.series.push_back(p);
   }
   SavePlots({mag, ph}, folder.Path("plots/bode_full_vs_reduced.png"));
+}
 
+void ModelStepPlots(const Analysis& a, RunFolder& folder) {
   // seed figures 10 and 11: unit steps
   const double tf = a.t.empty() ? 0.0 : a.t.back();
   PlotFigure f10{"Step: full loop vs first-order models (seed fig. 10)",
@@ -88,7 +91,11 @@ void WritePlots(const Analysis& a, const FlightSetup& s, const FlightResult& f,
                   ModelStep(a, 4, 1.0, 3, tf)}};
   f11.width = 1100;
   SavePlot(f11, folder.Path("plots/step_second_order.png"));
+}
 
+void FlightVsModels(const Analysis& a, const FlightSetup& s,
+                    const FlightResult& f, RunFolder& folder) {
+  const double tf = a.t.empty() ? 0.0 : a.t.back();
   // the real plant against the models, from the step onset
   const std::vector<double>& step_t = f.step.column(0);
   const double t_end = step_t.empty() ? tf : std::min(tf, step_t.back());
@@ -113,7 +120,10 @@ void WritePlots(const Analysis& a, const FlightSetup& s, const FlightResult& f,
                   ModelStep(a, kPlantInformed, s.roll_step_deg, 6, t_end), sp}};
   cmp.width = 1250;
   SavePlot(cmp, folder.Path("plots/step_flight_vs_models.png"));
+}
 
+void FlightPlot(const FlightSetup& s, const FlightResult& f,
+                RunFolder& folder) {
   // the whole flight: attitude, then position
   PlotSeries rsp{"roll set-point", {}, {}, "lines", 2};
   PlotSeries roll{"roll", {}, {}}, pitch{"pitch", {}, {}, "lines", 3};
@@ -135,6 +145,16 @@ void WritePlots(const Analysis& a, const FlightSetup& s, const FlightResult& f,
       "Flight: height error (height loop)", "t [s]", "z error [mm]", {z}};
   att.height = side.height = height.height = 330;
   SavePlots({att, side, height}, folder.Path("plots/flight.png"));
+}
+
+}  // namespace
+
+void WritePlots(const Analysis& a, const FlightSetup& s, const FlightResult& f,
+                RunFolder& folder) {
+  BodePlot(a, folder);
+  ModelStepPlots(a, folder);
+  FlightVsModels(a, s, f, folder);
+  FlightPlot(s, f, folder);
 }
 
 }  // namespace pg::att

@@ -85,6 +85,8 @@ void FastestPair(const std::vector<std::complex<double>>& p, double& wn,
   }
 }
 
+void WhyTheyDiffer(const Analysis& a, std::ostream& md);
+
 void WriteRealPlantSection(const Analysis& a, const FlightSetup& s,
                            const FlightResult& f, std::ostream& md) {
   md << "\n## Real plant (MuJoCo, firmware cascade) vs the analysis\n\n"
@@ -115,7 +117,11 @@ void WriteRealPlantSection(const Analysis& a, const FlightSetup& s,
   row("seed cascade with the CF plant gain only", nan, nan, a.gain_only);
   row("seed cascade with the motor lag only", nan, nan, a.lag_only);
   row("seed cascade with gain and motor lag", nan, nan, a.gain_and_lag);
+  WhyTheyDiffer(a, md);
+}
 
+// the plant's effects the seed's chain leaves out, with their numbers
+void WhyTheyDiffer(const Analysis& a, std::ostream& md) {
   double wn = NAN, zeta = NAN;
   FastestPair(a.plant_inner_poles, wn, zeta);
   md << "\nWhy they differ. The seed's chain takes the plant as rate = (1/s) "
@@ -155,7 +161,10 @@ void WriteRealPlantSection(const Analysis& a, const FlightSetup& s,
 
 }  // namespace
 
-json AnalysisMetrics(const Analysis& a) {
+namespace {
+
+// every number of the seed's chain
+json ChainJson(const Analysis& a) {
   const linsys::AttitudeChain& c = a.chain;
   json ch;
   ch["rate_pid"] = Tf(c.rate_pid);
@@ -198,8 +207,14 @@ json AnalysisMetrics(const Analysis& a) {
   ch["max_delay_difference_s"] = {{"first_truncated", a.delay_truncated},
                                   {"first_averaged", a.delay_averaged},
                                   {"second_design", a.delay_second}};
+  return ch;
+}
+
+}  // namespace
+
+json AnalysisMetrics(const Analysis& a) {
   json j;
-  j["chain"] = ch;
+  j["chain"] = ChainJson(a);
   json models;
   for (int i = 0; i < kModelCount; ++i) {
     models[ModelKey(i)] = Step(a.step_metrics[i]);

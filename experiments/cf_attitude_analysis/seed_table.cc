@@ -64,11 +64,11 @@ std::string Fixed(double v, int decimals) {
   return buf;
 }
 
-std::vector<SeedRow> SeedRows(const Analysis& a) {
-  const linsys::AttitudeChain& c = a.chain;
-  std::vector<SeedRow> rows;
-  RowWriter w(rows);
+namespace {
 
+// the PIDs, the closed loops and their Hankel singular values
+void LoopRows(RowWriter& w, const Analysis& a) {
+  const linsys::AttitudeChain& c = a.chain;
   w.Section("PIDs");
   w.Add("rate PID num s^2", 2.5, 1, c.rate_pid.num()[0]);
   w.Add("rate PID num s", 250, 0, c.rate_pid.num()[1]);
@@ -106,7 +106,11 @@ std::vector<SeedRow> SeedRows(const Analysis& a) {
                    "OCR/transcription slip"
                  : "");
   }
+}
 
+// the first-order models
+void FirstOrderRows(RowWriter& w, const Analysis& a) {
+  const linsys::AttitudeChain& c = a.chain;
   w.Section("first order (balanced truncation)");
   w.Add("TF num", 5.836, 3, c.first_tf.num()[0]);
   w.Add("TF den 1", 5.316, 3, c.first_tf.den()[1]);
@@ -124,7 +128,11 @@ std::vector<SeedRow> SeedRows(const Analysis& a) {
           "~2 ms");
   w.Rough("averaged model rise time [s]", 0.4, 1, a.step_metrics[2].rise_time,
           "~0.4 s; ln 9 / 5.5759");
+}
 
+// the balanced second-order model
+void SecondOrderRows(RowWriter& w, const Analysis& a) {
+  const linsys::AttitudeChain& c = a.chain;
   w.Section("second order (balanced truncation of angle, rate)");
   const StateSpace s2 = MatchStateSign(c.second_balanced, -3.337);
   const std::string sign2 = "state 1 sign flipped to the seed's";
@@ -152,7 +160,11 @@ std::vector<SeedRow> SeedRows(const Analysis& a) {
   w.Add("rate TF num s^2", 4.286, 3, gr.num()[0], garbled);
   w.Add("rate TF num s", 419.4, 1, gr.num()[1]);
   w.Add("rate TF num 1", -12.89, 2, gr.num()[2]);
+}
 
+// the second-order design from stepinfo
+void StepinfoRows(RowWriter& w, const Analysis& a) {
+  const linsys::AttitudeChain& c = a.chain;
   w.Section("second order from stepinfo");
   w.Add("Tr, exact [s]", 0.2948, 4, c.outer_step.rise_time);
   w.Add("Tr, sampled every 7.5 ms [s]", 0.2948, 4,
@@ -190,7 +202,11 @@ std::vector<SeedRow> SeedRows(const Analysis& a) {
   w.Add("B hat 2", 37.2808, 4, o.b(1, 0));
   w.Rough("overshoot of the design [%]", 5, 0, a.step_metrics[3].overshoot_pct,
           "~5 %; the design reproduces Mp = 5.99 % by construction");
+}
 
+// the 6- and 8-state ZOH models and the LQR gain
+void StateSpaceRows(RowWriter& w, const Analysis& a) {
+  const linsys::AttitudeChain& c = a.chain;
   w.Section("6-state model, ZOH at dt");
   const StateSpace& d6 = c.six_state_d;
   w.Add("Ad(x, xd)", 0.01, 4, d6.a(0, 2));
@@ -225,6 +241,18 @@ std::vector<SeedRow> SeedRows(const Analysis& a) {
   w.Add("K(u_theta, xd)", -17.4568, 4, k(1, 2));
   w.Add("K(u_theta, theta)", -0.7527, 4, k(1, 5));
   w.Add("K(u_phi, x)", 0, 4, k(0, 0));
+}
+
+}  // namespace
+
+std::vector<SeedRow> SeedRows(const Analysis& a) {
+  std::vector<SeedRow> rows;
+  RowWriter w(rows);
+  LoopRows(w, a);
+  FirstOrderRows(w, a);
+  SecondOrderRows(w, a);
+  StepinfoRows(w, a);
+  StateSpaceRows(w, a);
   return rows;
 }
 
