@@ -39,7 +39,7 @@ void WriteAnalysisCsvs(const Analysis& a, RunFolder& folder) {
     bode.Log(row);
   }
   bode.Close();
-  cols = {"t"};
+  cols = {"t_s"};
   for (int i = 0; i < kModelCount; ++i) cols.push_back(ModelKey(i));
   CsvLog step(folder.Path("step_models.csv"), cols);
   for (size_t k = 0; k < a.t.size(); ++k) {

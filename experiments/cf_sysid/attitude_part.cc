@@ -97,14 +97,14 @@ Corrupted Corrupt(const AttitudeRecord& rec, const SysidConfig& p,
 }
 
 void LogFlight(RunContext& ctx, const SysidConfig& p, const AttitudeRecord& rec,
-               const Corrupted& c) {
-  CsvLog log(
-      ctx.folder.Path("attitude_flight.csv"),
-      {"t", "roll_sp", "roll", "roll_noisy", "roll_outliers", "x", "y", "z"},
-      p.log.decimation);
+               const Corrupted& c, double dt) {
+  CsvLog log(ctx.folder.Path("attitude_flight.csv"),
+             {"t_s", "roll_sp_deg", "roll_deg", "roll_noisy_deg",
+              "roll_outliers_deg", "x_m", "y_m", "z_m"},
+             p.log.decimation);
   for (size_t i = 0; i < rec.t.size(); ++i) {
-    log.Log({rec.t[i], rec.roll_sp[i], rec.roll[i], c.noisy[i], c.spikes[i],
-             rec.x[i], rec.y[i], rec.z[i]});
+    log.Log({LoggedTime(rec.t[i], dt), rec.roll_sp[i], rec.roll[i], c.noisy[i],
+             c.spikes[i], rec.x[i], rec.y[i], rec.z[i]});
   }
 }
 
@@ -149,8 +149,9 @@ void ChirpResponse(RunContext& ctx, const AttitudeFlightConfig& ac,
   const auto w = fit::LogSpace(2.0 * kPi * 0.3, 2.0 * kPi * f_hi, 24);
   fc = fit::EmpiricalFrequencyResponse(tt, u, y, w, sig);
   fn = fit::EmpiricalFrequencyResponse(tt, u, y_noisy, w, sig);
-  CsvLog log(ctx.folder.Path("frequency_response.csv"),
-             {"w", "re", "im", "sigma", "re_noisy", "im_noisy", "sigma_noisy"});
+  CsvLog log(
+      ctx.folder.Path("frequency_response.csv"),
+      {"w_rad_s", "re", "im", "sigma", "re_noisy", "im_noisy", "sigma_noisy"});
   for (size_t k = 0; k < fc.size(); ++k) {
     log.Log({fc[k].w, fc[k].re, fc[k].im, fc[k].sigma, fn[k].re, fn[k].im,
              fn[k].sigma});
@@ -402,7 +403,7 @@ void RunAttitudePart(RunContext& ctx, Tables& tables, double mass_kg,
   ctx.metrics["video_frames"] = rec.video_frames;
   const double sig = p.roll_sigma_deg;
   const Corrupted noisy = Corrupt(rec, p, ctx.seed);
-  LogFlight(ctx, p, rec, noisy);
+  LogFlight(ctx, p, rec, noisy, ac.timestep);
   // time domain: the step part, decimated
   const double steps_end = std::min(ac.StepsEnd(), ac.duration);
   const StepData steps = StepPart(rec, noisy, steps_end, p.step_decimation);

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "src/sim/error.h"
+#include "src/sim/simulation.h"
 
 namespace pg::sysid {
 namespace {
@@ -94,6 +95,10 @@ std::string Pm(double v, double s) {
   if (std::isnan(v)) return "-";
   std::snprintf(buf, sizeof(buf), "%.5g ± %.2g", v, s);
   return buf;
+}
+
+double LoggedTime(double t, double dt) {
+  return StepsToTime(std::llround(t / dt), dt);
 }
 
 std::string Cell(const fit::FitResult& r, const std::string& name, bool scaled,

@@ -41,6 +41,10 @@ void TransferFunctionAt(const std::vector<double>& num,
 // "v ± s" with 5 significant digits (s with 2); "-" for a missing fit.
 std::string Pm(double v, double s);
 
+// A recorded time t [s] as the CSVs print it: its step count times the
+// step dt (0.01, not the accumulated 0.010000000000000002).
+double LoggedTime(double t, double dt);
+
 // The i-th entry of a fit as a table cell: a-posteriori sigma (nominal
 // residual scale) when `scaled`, the covariance sigma otherwise.
 std::string Cell(const fit::FitResult& r, const std::string& name, bool scaled,

@@ -118,7 +118,7 @@ PlotFigure MapFigure(const cf::PlantParams& truth_plant, const ThrustFits& f) {
 }
 
 // thrust_stand.csv and its plots
-void ThrustOutputs(RunContext& ctx, const StandRecord& rec,
+void ThrustOutputs(RunContext& ctx, const StandRecord& rec, double dt,
                    const std::vector<double>& noisy,
                    const std::vector<double>& spikes, const ThrustFits& f,
                    const char* loss) {
@@ -126,12 +126,13 @@ void ThrustOutputs(RunContext& ctx, const StandRecord& rec,
   const auto m_plain = StandModel(f.plain, rec.input, rec.t);
   const auto m_robust = StandModel(f.robust, rec.input, rec.t);
   {
-    CsvLog log(ctx.folder.Path("thrust_stand.csv"),
-               {"t", "pwm", "force", "force_noisy", "force_outliers",
-                "fit_noise_free", "fit_outliers_plain", "fit_outliers_robust"});
+    CsvLog log(
+        ctx.folder.Path("thrust_stand.csv"),
+        {"t_s", "pwm", "force_n", "force_noisy_n", "force_outliers_n",
+         "fit_noise_free_n", "fit_outliers_plain_n", "fit_outliers_robust_n"});
     for (size_t i = 0; i < rec.t.size(); ++i) {
-      log.Log({rec.t[i], rec.pwm[i], rec.value[i], noisy[i], spikes[i],
-               m_clean[i], m_plain[i], m_robust[i]});
+      log.Log({LoggedTime(rec.t[i], dt), rec.pwm[i], rec.value[i], noisy[i],
+               spikes[i], m_clean[i], m_plain[i], m_robust[i]});
     }
   }
   PlotSeries data{"force sensor, noisy", rec.t, noisy, "lines"};
@@ -177,9 +178,10 @@ Maps YawStandPart(RunContext& ctx, Tables& tables, const SysidConfig& p,
                              "-", "-"});
   {
     CsvLog log(ctx.folder.Path("yaw_stand.csv"),
-               {"t", "delta_pwm", "yaw_rate", "yaw_rate_noisy"});
+               {"t_s", "delta_pwm", "yaw_rate_radps", "yaw_rate_noisy_radps"});
     for (size_t i = 0; i < yaw.t.size(); ++i) {
-      log.Log({yaw.t[i], yaw.pwm[i], yaw.value[i], yaw_noisy[i]});
+      log.Log(
+          {LoggedTime(yaw.t[i], dt), yaw.pwm[i], yaw.value[i], yaw_noisy[i]});
     }
   }
   SavePlot({"Yaw bearing: differential PWM step",
@@ -222,7 +224,8 @@ Maps RunStandPart(RunContext& ctx, Tables& tables) {
   PutFit(ctx.metrics, "thrust_stand_outliers_robust", f.robust, false);
   ctx.metrics["thrust_stand_outliers"] = outliers.size();
   ThrustTable(ctx, tables, rec, sc.dt, f);
-  ThrustOutputs(ctx, rec, noisy, spikes, f, LossName(RobustLoss(p).loss));
+  ThrustOutputs(ctx, rec, sc.dt, noisy, spikes, f,
+                LossName(RobustLoss(p).loss));
   return YawStandPart(ctx, tables, p, sc.dt, f);
 }
 
@@ -257,9 +260,10 @@ double RunHoverPart(RunContext& ctx, Tables& tables, const Maps& maps) {
                              "-", "-"});
   {
     CsvLog log(ctx.folder.Path("hover.csv"),
-               {"t", "z", "thrust", "z_noisy", "thrust_noisy"});
+               {"t_s", "z_m", "thrust_n", "z_noisy_m", "thrust_noisy_n"});
     for (size_t i = 0; i < clean.t.size(); ++i) {
-      log.Log({clean.t[i], clean.z[i], tc[i], noisy.z[i], tn[i]});
+      log.Log({LoggedTime(clean.t[i], hc.timestep), clean.z[i], tc[i],
+               noisy.z[i], tn[i]});
     }
   }
   std::vector<double> weight(clean.t.size(), truth_mass * cf::kGravity);
