@@ -30,8 +30,10 @@ namespace pg {
 namespace {
 
 // records of the first throw kept for its plots (a 1.3 s throw has about
-// 220 frames and 650 arm rows; a longer one is plotted from its start)
-constexpr std::size_t kPlotRecords = 100000;
+// 220 frames and 650 arm rows; a longer one is plotted from its start).
+// Within a throw the vision pipeline keeps its detections for the fit: a
+// throw is one flight.
+constexpr std::size_t kPlotRecords = 20000;
 
 void Declare(ParamSet& p) {
   PingpongParams().Declare(p);
