@@ -80,8 +80,9 @@ int main(int argc, char** argv) {
        {"--set", "throws.n=8"},
        "throws 2 -> 8"},
   };
-  char tmpl[] = "/tmp/bench_memory_XXXXXX";
-  const char* dir = mkdtemp(tmpl);
+  std::string tmpl =
+      (fs::temp_directory_path() / "bench_memory_XXXXXX").string();
+  const char* dir = mkdtemp(tmpl.data());
   if (dir == nullptr) return 1;
   std::printf(
       "| experiment | run length | peak RSS short, MiB | long, MiB | "

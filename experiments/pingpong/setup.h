@@ -82,7 +82,9 @@ struct PingpongSetup {
   // control
   std::string design = "pd";  // pd (manufacturer's) | ct (computed torque)
   LogParams log{4};           // arm log every n-th physics step
-  DebugParams debug;          // nan_at_s >= 0 injects a NaN force (tests)
+  // debug.nan_at_s: declared here, honoured by every Simulation through
+  // the common switch (src/sim/fault_injection.h)
+  DebugParams debug;
 };
 
 struct ThrowSpec {
@@ -107,9 +109,9 @@ const char* ThrowClassName(ThrowClass c);
 // PingpongSetup{}), with the old spellings declared renamed; throw_duration
 // is --duration and stop_after_crossing is not a parameter.
 ParamBinding<PingpongSetup> PingpongParams();
-// The checks of a setup that need more than one key (the physics step
-// range the arm's controllers are tuned for); throws pg::Error naming the
-// key.
+// The checks the keys' own bounds do not make (the shared sim.timestep_s
+// allows more than the 0.1-1 ms the arm's control is tuned for); throws
+// pg::Error naming the key.
 void CheckPingpongSetup(const PingpongSetup& s);
 PingpongSetup PingpongSetupFromParams(const ParamSet& p, double duration);
 
