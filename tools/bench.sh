@@ -22,6 +22,8 @@ echo "== video: memory over a long 1920x1200 recording"
 ./build/bench/bench_video memory 1500
 echo "== optimiser: rollouts/s against workers (PSO on FL-LQR rollouts)"
 ./build/bench/bench_opt 5 2
+echo "== memory of every experiment at two run lengths"
+./build/bench/bench_memory build/bin
 for extra in build/bench/bench_tracker; do
   if [ -x "$extra" ]; then echo "== $(basename "$extra")"; "$extra"; fi
 done

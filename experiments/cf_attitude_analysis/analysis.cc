@@ -1,6 +1,7 @@
 #include "experiments/cf_attitude_analysis/analysis.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -225,6 +226,10 @@ std::string ModelKey(int index) {
   return kKeys[index];
 }
 
+namespace {
+void StepMetricsAndDelays(Analysis& a);
+}  // namespace
+
 Analysis RunAnalysis(const AnalysisSetup& setup) {
   Analysis a;
   a.setup = setup;
@@ -257,7 +262,17 @@ Analysis RunAnalysis(const AnalysisSetup& setup) {
       linsys::StepResponse(a.plant_informed, setup.step_t_final, setup.step_dt);
   a.step.emplace_back(sp.y.col(0).data(), sp.y.col(0).data() + sp.y.rows());
 
-  // step metrics of every model (the models as AttitudeStep builds them)
+  StepMetricsAndDelays(a);
+  return a;
+}
+
+namespace {
+
+// step metrics of every model (exact and sampled) and the seed's delay
+// measure
+void StepMetricsAndDelays(Analysis& a) {
+  const AnalysisSetup& setup = a.setup;
+  // the models as AttitudeStep builds them
   const linsys::AttitudeChain& ch = a.chain;
   StateSpace second = ch.second_design_output;
   second.c = second.c.topRows(1).eval();
@@ -285,7 +300,19 @@ Analysis RunAnalysis(const AnalysisSetup& setup) {
   a.delay_truncated = linsys::MaxDelayDifference(bf.bode[0], bf.bode[1]);
   a.delay_averaged = linsys::MaxDelayDifference(bf.bode[0], bf.bode[2]);
   a.delay_second = linsys::MaxDelayDifference(bf.bode[0], bf.bode[3]);
-  return a;
+}
+
+}  // namespace
+
+double ModelStepAt(const Analysis& a, int i, double x) {
+  const std::vector<double>& t = a.t;
+  const std::vector<double>& y = a.step[i];
+  if (x <= t.front()) return y.front();
+  if (x >= t.back()) return y.back();
+  const auto it = std::upper_bound(t.begin(), t.end(), x);
+  const size_t k = static_cast<size_t>(it - t.begin());
+  const double u = (x - t[k - 1]) / (t[k] - t[k - 1]);
+  return y[k - 1] + u * (y[k] - y[k - 1]);
 }
 
 double CrossingTime(const std::vector<double>& t, const std::vector<double>& y,

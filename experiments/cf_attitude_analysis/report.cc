@@ -85,6 +85,8 @@ void FastestPair(const std::vector<std::complex<double>>& p, double& wn,
   }
 }
 
+void WhyTheyDiffer(const Analysis& a, std::ostream& md);
+
 void WriteRealPlantSection(const Analysis& a, const FlightSetup& s,
                            const FlightResult& f, std::ostream& md) {
   md << "\n## Real plant (MuJoCo, firmware cascade) vs the analysis\n\n"
@@ -106,9 +108,7 @@ void WriteRealPlantSection(const Analysis& a, const FlightSetup& s,
        << F(m.rise_time, 4) << " | " << F(m.overshoot_pct, 2) << " | "
        << F(m.peak_time, 3) << " | " << F(m.settling_time, 3) << " |\n";
   };
-  row("**MuJoCo flight (measured roll)**",
-      CrossingTime(f.step_t, f.step_y, 0.1),
-      CrossingTime(f.step_t, f.step_y, 0.9), f.metrics);
+  row("**MuJoCo flight (measured roll)**", f.t10, f.t90, f.metrics);
   for (int i = 0; i < kModelCount; ++i) {
     row(ModelName(i), CrossingTime(a.t, a.step[i], 0.1),
         CrossingTime(a.t, a.step[i], 0.9), a.step_metrics[i]);
@@ -117,7 +117,11 @@ void WriteRealPlantSection(const Analysis& a, const FlightSetup& s,
   row("seed cascade with the CF plant gain only", nan, nan, a.gain_only);
   row("seed cascade with the motor lag only", nan, nan, a.lag_only);
   row("seed cascade with gain and motor lag", nan, nan, a.gain_and_lag);
+  WhyTheyDiffer(a, md);
+}
 
+// the plant's effects the seed's chain leaves out, with their numbers
+void WhyTheyDiffer(const Analysis& a, std::ostream& md) {
   double wn = NAN, zeta = NAN;
   FastestPair(a.plant_inner_poles, wn, zeta);
   md << "\nWhy they differ. The seed's chain takes the plant as rate = (1/s) "
@@ -157,7 +161,10 @@ void WriteRealPlantSection(const Analysis& a, const FlightSetup& s,
 
 }  // namespace
 
-json AnalysisMetrics(const Analysis& a) {
+namespace {
+
+// every number of the seed's chain
+json ChainJson(const Analysis& a) {
   const linsys::AttitudeChain& c = a.chain;
   json ch;
   ch["rate_pid"] = Tf(c.rate_pid);
@@ -200,8 +207,14 @@ json AnalysisMetrics(const Analysis& a) {
   ch["max_delay_difference_s"] = {{"first_truncated", a.delay_truncated},
                                   {"first_averaged", a.delay_averaged},
                                   {"second_design", a.delay_second}};
+  return ch;
+}
+
+}  // namespace
+
+json AnalysisMetrics(const Analysis& a) {
   json j;
-  j["chain"] = ch;
+  j["chain"] = ChainJson(a);
   json models;
   for (int i = 0; i < kModelCount; ++i) {
     models[ModelKey(i)] = Step(a.step_metrics[i]);
@@ -227,15 +240,15 @@ json AnalysisMetrics(const Analysis& a) {
 
 json FlightMetrics(const FlightSetup& s, const FlightResult& f) {
   json j = Step(f.metrics);
-  j["t10_s"] = CrossingTime(f.step_t, f.step_y, 0.1);
-  j["t90_s"] = CrossingTime(f.step_t, f.step_y, 0.9);
+  j["t10_s"] = f.t10;
+  j["t90_s"] = f.t90;
   j["roll_step_deg"] = s.roll_step_deg;
   j["setpoint_path"] = s.path;
   j["step_onset_s"] = f.step_onset;
   j["final_roll_deg"] = f.final_roll_deg;
   j["max_z_error_m"] = f.max_z_error;
   j["hover_pwm"] = f.hover_pwm;
-  j["samples"] = f.samples.size();
+  j["samples"] = f.samples;
   return j;
 }
 

@@ -45,7 +45,12 @@ set(pg_param_cases
   "hunt|hunt.l=0.8|'hunt.l' is now 'hunt.l_m'"
   "hunt|swarm.mass=0.03|'swarm.mass' is now 'crazyflie.mass_kg'"
   "hunt|avoid.c1=5|'avoid.c1' is now 'avoid.c1_1_s2'"
-  "hunt|log.decimation=2|unknown parameter 'log.decimation'")
+  "hunt|log.decimation=2|unknown parameter 'log.decimation'"
+  "cf_sysid|run.duration_s=4000|parameter 'run.duration_s': 4000 s"
+  "pingpong|launcher.speed=5|'launcher.speed' is now 'launcher.speed_m_s'"
+  "pingpong|aero.drag_coefficient=0.5|'aero.drag_coefficient' is now 'ball.drag_coefficient'"
+  "pingpong|sim.timestep=0.0005|'sim.timestep' is now 'sim.timestep_s'"
+  "pingpong|sim.integrator=RK4|unknown parameter 'sim.integrator'")
 foreach(case ${pg_param_cases})
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 exp)
@@ -68,5 +73,7 @@ if(TARGET pingpong)
                    --set throws.n=2 --set camera.calibrate=false
                    --set camera.width=480
                    --set camera.height=300)
-  set_tests_properties(failure.pingpong PROPERTIES LABELS smoke TIMEOUT 300)
+  # also hostile (issue 10): Ctrl-C must stop it within the throw
+  set_tests_properties(failure.pingpong PROPERTIES LABELS "smoke;hostile"
+                       TIMEOUT 300)
 endif()
