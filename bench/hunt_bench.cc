@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "bench/bare_step.h"
 #include "bench/ratio_reporter.h"
 #include "controllers/crazyflie/params.h"
 #include "controllers/hunting/hunt_trace.h"
@@ -57,28 +58,8 @@ void BM_BareStep(benchmark::State& state) {
   // every drone tilted 1 degree and held up by a constant applied force
   // equal to its weight
   hunt_exp::HuntWorld world(DefaultSetup());
-  const mjModel* m = world.sim().model();
-  DataPtr d(mj_makeData(m));
-  const double weight = DefaultSetup().plant.mass_kg * cf::kGravity;
-  auto reset = [&] {
-    mj_resetData(m, d.get());
-    const double h = 0.5 * M_PI / 180;
-    for (int j = 0; j < m->njnt; ++j) {
-      mjtNum* q = d->qpos + m->jnt_qposadr[j];
-      q[2] = 1.0;
-      q[3] = std::cos(h);
-      q[4] = std::sin(h);
-      q[5] = q[6] = 0;
-      d->qfrc_applied[m->jnt_dofadr[j] + 2] = weight;
-    }
-  };
-  reset();
-  long k = 0;
-  for (auto _ : state) {
-    mj_step(m, d.get());
-    if (++k % 2000 == 0) reset();
-  }
-  state.SetItemsProcessed(state.iterations());
+  bench::BareHeldStepLoop(state, world.sim().model(),
+                          DefaultSetup().plant.mass_kg * cf::kGravity);
 }
 
 BENCHMARK(BM_BareStep)->MinTime(2.0);

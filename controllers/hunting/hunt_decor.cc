@@ -1,32 +1,21 @@
 #include "controllers/hunting/hunt_decor.h"
 
+#include "src/render/scene_decor.h"
+
 namespace pg::hunt {
 namespace {
 
 using Vec = Eigen::Vector3d;
 
-mjvGeom* NewGeom(mjvScene* scene) {
-  if (scene->ngeom >= scene->maxgeom) return nullptr;
-  return scene->geoms + scene->ngeom++;
-}
+DecorPoint P(const Vec& v) { return {v.x(), v.y(), v.z()}; }
 
 void AddSphere(mjvScene* scene, const Vec& p, double r, const float rgba[4]) {
-  mjvGeom* g = NewGeom(scene);
-  if (!g) return;
-  const mjtNum size[3] = {r, r, r};
-  const mjtNum pos[3] = {p.x(), p.y(), p.z()};
-  mjv_initGeom(g, mjGEOM_SPHERE, size, pos, nullptr, rgba);
-  g->category = mjCAT_DECOR;
+  AddDecorSphere(scene, P(p), r, rgba);
 }
 
 void AddSegment(mjvScene* scene, const Vec& a, const Vec& b, double width,
                 const float rgba[4]) {
-  mjvGeom* g = NewGeom(scene);
-  if (!g) return;
-  mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba);
-  mjv_makeConnector(g, mjGEOM_CAPSULE, width, a.x(), a.y(), a.z(), b.x(), b.y(),
-                    b.z());
-  g->category = mjCAT_DECOR;
+  AddDecorSegment(scene, P(a), P(b), width, rgba);
 }
 
 }  // namespace

@@ -1,35 +1,23 @@
 #include "experiments/formation/video.h"
 
 #include "src/io/provenance.h"
+#include "src/render/scene_decor.h"
 
 namespace pg::formation_exp {
 namespace {
 
 using formation::Point2;
 
-mjvGeom* NewGeom(mjvScene* scene) {
-  if (scene->ngeom >= scene->maxgeom) return nullptr;
-  return scene->geoms + scene->ngeom++;
-}
+DecorPoint P(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 void Segment(mjvScene* scene, const Eigen::Vector3d& a,
              const Eigen::Vector3d& b, double width, const float rgba[4]) {
-  mjvGeom* g = NewGeom(scene);
-  if (!g) return;
-  mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba);
-  mjv_makeConnector(g, mjGEOM_CAPSULE, width, a.x(), a.y(), a.z(), b.x(), b.y(),
-                    b.z());
-  g->category = mjCAT_DECOR;
+  AddDecorSegment(scene, P(a), P(b), width, rgba);
 }
 
 void Marker(mjvScene* scene, const Eigen::Vector3d& p, double r,
             const float rgba[4]) {
-  mjvGeom* g = NewGeom(scene);
-  if (!g) return;
-  const mjtNum size[3] = {r, r, r};
-  const mjtNum pos[3] = {p.x(), p.y(), p.z()};
-  mjv_initGeom(g, mjGEOM_SPHERE, size, pos, nullptr, rgba);
-  g->category = mjCAT_DECOR;
+  AddDecorSphere(scene, P(p), r, rgba);
 }
 
 Eigen::Vector3d At(const Flight& f, int i) {
