@@ -1,7 +1,7 @@
 # pg_controllers: controllers and force models that attach to a Simulation.
 # Each family lists its files in <family>/sources.cmake.
 set(PG_CONTROLLER_SOURCES "")
-foreach(family ball crazyflie hunting arm)
+foreach(family ball crazyflie hunting arm payload)
   include(${family}/sources.cmake)
 endforeach()
 add_library(pg_controllers STATIC ${PG_CONTROLLER_SOURCES})

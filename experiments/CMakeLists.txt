@@ -3,7 +3,7 @@
 # experiment.cmake that defines its target (and optional helper library) and
 # sets PG_SMOKE_ARGS_<name>, the short headless arguments of its smoke test
 # (tests/experiments/tests.cmake runs every registered experiment).
-set(experiments ball_throw swarm_flight cf_attitude_analysis cf_sysid hunt pingpong)
+set(experiments ball_throw swarm_flight cf_attitude_analysis cf_sysid hunt pingpong payload)
 
 foreach(exp ${experiments})
   include(${exp}/experiment.cmake)

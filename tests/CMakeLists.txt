@@ -14,6 +14,6 @@ function(pg_add_test name)
 endfunction()
 
 # each area lists its tests in its own tests.cmake
-foreach(area sim io render physics linsys crazyflie swarm fit hunting hunt vision arm pingpong experiments hostile)
+foreach(area sim io render physics linsys crazyflie swarm fit hunting hunt vision arm pingpong experiments hostile payload)
   include(${area}/tests.cmake)
 endforeach()

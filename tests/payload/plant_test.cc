@@ -1,0 +1,133 @@
+// The payload plant in MuJoCo: the generated models for N = 3..8 carry the
+// composite mass and inertia; the frame's accelerations under given rotor
+// speeds are eqs. (2) and (6) on that rigid body; eq. (34)'s gust; and a
+// closed-loop hover of the coupled system holds the closed-form rotor speed
+// sqrt(m g / (4 N b)).
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "controllers/payload/allocation.h"
+#include "controllers/payload/payload_mjcf.h"
+#include "controllers/payload/payload_plant.h"
+#include "experiments/payload/scenario.h"
+#include "src/sim/model.h"
+#include "src/sim/random.h"
+
+namespace pg::payload {
+namespace {
+
+TEST(PayloadMjcf, CompositeMassAndInertiaForEveryLayout) {
+  for (const char* layout : {"ring", "random"}) {
+    for (int n : {3, 4, 6, 8}) {
+      FrameParams f;
+      f.layout = layout;
+      f.quads = n;
+      f.layout_seed = n;
+      const QuadParams q;
+      ModelPtr m = LoadModelString(PayloadMjcf(q, f, MjcfOptions{}), "t");
+      const int b = RequireId(m.get(), mjOBJ_BODY, "frame", "test");
+      EXPECT_NEAR(m->body_mass[b], n * q.mass_kg + f.payload_mass_kg, 1e-12);
+      EXPECT_EQ(m->nu, 4 * n);
+      // MuJoCo diagonalises the inertia: compare principal moments
+      const auto& fi =
+          MakeCoupledBody(q, f, f.payload_mass_kg).full_inertia_kg_m2;
+      Eigen::Matrix3d i;
+      i << fi[0], fi[3], fi[4], fi[3], fi[1], fi[5], fi[4], fi[5], fi[2];
+      Eigen::Vector3d ev = i.selfadjointView<Eigen::Lower>().eigenvalues();
+      Eigen::Vector3d mj(m->body_inertia[3 * b], m->body_inertia[3 * b + 1],
+                         m->body_inertia[3 * b + 2]);
+      std::sort(mj.data(), mj.data() + 3);
+      EXPECT_LT((ev - mj).norm(), 1e-9 * ev.norm()) << layout << " " << n;
+    }
+  }
+}
+
+TEST(PayloadPlant, AccelerationsAreEq2AndEq6OnTheRigidBody) {
+  PayloadSetup s;
+  s.wind.enabled = false;
+  s.start_attitude_rad = {0, 0, 0};
+  s.quad.rotor_inertia_kg_m2 = 0;  // no spin-up torque in this check
+  PayloadSim p(s, 1);
+  const mjModel* m = p.sim().model();
+  mjData* d = p.sim().data();
+  Rng rng(11);
+  const CoupledBody& body = p.plant_body();
+  const int n = p.quads();
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd u(4 * n);
+    for (int i = 0; i < n; ++i) {
+      std::array<double, 4> w;
+      for (int k = 0; k < 4; ++k) {
+        w[k] = rng.Uniform(800, 2000);
+        d->act[4 * i + k] = d->ctrl[4 * i + k] = w[k];
+      }
+      u.segment<4>(4 * i) = WrenchFromRotorSpeeds(s.quad, w);
+    }
+    mj_forward(m, d);
+    const Eigen::Vector4d wrench = AllocationMatrix(body.attachments) * u;
+    // level and at rest: qacc = [F/m - g (z), M / I (body axes)]
+    EXPECT_NEAR(d->qacc[0], 0, 1e-9);
+    EXPECT_NEAR(d->qacc[2], wrench[0] / body.mass_kg - 9.81, 1e-9);
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_NEAR(d->qacc[3 + a], wrench[1 + a] / body.inertia_kg_m2[a], 1e-9);
+    }
+  }
+}
+
+TEST(PayloadPlant, GustIsEq34) {
+  // t = 30: x phase pi/2 (0.5 + 0 + 0), y phase 0, z phase -pi/2
+  const auto w = Gust(30.0);
+  EXPECT_NEAR(w[0], 0.5, 1e-12);
+  EXPECT_NEAR(w[1], 0.0, 1e-12);
+  EXPECT_NEAR(w[2], -0.5, 1e-12);
+}
+
+TEST(PayloadPlant, HoverHoldsTheClosedFormRotorSpeed) {
+  for (bool ekbf : {false, true}) {
+    PayloadSetup s;
+    s.wind.enabled = false;
+    s.frame.payload_mass_kg = s.frame.design_payload_mass_kg;
+    s.start_m = s.target_m;
+    s.start_attitude_rad = {0, 0, 0};
+    s.estimator.enabled = ekbf;
+    PayloadSim p(s, 3);
+    const int steps = 30000;  // 3 s
+    double mean = 0, thrust = 0;
+    long samples = 0, ticks = 0;
+    for (int k = 0; k < steps; ++k) {
+      p.sim().Step();
+      if (k >= steps / 2) {
+        for (int i = 0; i < p.quads(); ++i) {
+          for (int r = 0; r < 4; ++r) {
+            const double w = p.RotorSpeed(i, r);
+            mean += w;
+            thrust += s.quad.thrust_factor_n_s2 * w * w;
+          }
+        }
+        samples += 4 * p.quads();
+        ++ticks;
+      }
+    }
+    mean /= samples;
+    thrust /= ticks;
+    const double m = p.plant_body().mass_kg;
+    const double hover =
+        std::sqrt(m * 9.81 / (4.0 * p.quads() * s.quad.thrust_factor_n_s2));
+    if (!ekbf) {
+      // on the truth every rotor sits at the closed form
+      EXPECT_NEAR(mean, hover, 1e-6 * hover);
+      EXPECT_NEAR(p.Truth()[kZ], 2.0, 1e-6);
+    } else {
+      // on estimates the rotors move with the noise, but the mean thrust
+      // still carries the weight: 0.5 % covers the tilt (cos ~ 1 - 1e-4)
+      // and a vertical speed change of a few cm/s over the 1.5 s window
+      EXPECT_NEAR(thrust, m * 9.81, 5e-3 * m * 9.81);
+      EXPECT_NEAR(p.Truth()[kZ], 2.0, 0.1);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pg::payload
