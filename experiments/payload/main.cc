@@ -52,6 +52,7 @@ void DrawWind(PayloadSim& p) {
 void Run(RunContext& ctx) {
   const PayloadSetup s = PayloadSetupFromParams(ctx.params);
   PayloadSim p(s, ctx.seed);
+  ctx.folder.WriteText("model.xml", p.mjcf());
   RunMetrics metrics(p, ctx.duration);
   PlotTraces traces;
   RunLoop loop(p.sim(), {ctx.duration, "payload", ctx.progress});

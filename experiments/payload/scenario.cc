@@ -100,8 +100,8 @@ PayloadSim::PayloadSim(const PayloadSetup& s, std::uint64_t seed) : s_(s) {
   o.timestep_s = s.sim.timestep_s;
   o.integrator = s.sim.integrator;
   o.target_m = s.target_m;
-  ModelPtr model =
-      LoadModelString(PayloadMjcf(s.quad, s.frame, o), "payload_cross");
+  xml_ = PayloadMjcf(s.quad, s.frame, o);
+  ModelPtr model = LoadModelString(xml_, "payload_cross");
   sim_ = std::make_unique<Simulation>(model);
   plant_ = MakeCoupledBody(s.quad, s.frame, s.frame.payload_mass_kg);
   const CoupledBody design_body =

@@ -85,6 +85,8 @@ class PayloadSim {
   double RotorSpeed(int quad, int rotor) const;
   const CoupledModel& design() const { return design_; }
   const CoupledBody& plant_body() const { return plant_; }
+  // the generated MJCF the simulation was built from
+  const std::string& mjcf() const { return xml_; }
 
  private:
   PayloadSetup s_;
@@ -94,6 +96,7 @@ class PayloadSim {
   FreeJoint joint_;
   CoupledModel design_;
   CoupledBody plant_;
+  std::string xml_;
 };
 
 // Metrics of one run, accumulated after every step (Add) and read at the

@@ -7,6 +7,8 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "controllers/payload/allocation.h"
 #include "controllers/payload/payload_mjcf.h"
@@ -127,6 +129,27 @@ TEST(PayloadPlant, HoverHoldsTheClosedFormRotorSpeed) {
       EXPECT_NEAR(p.Truth()[kZ], 2.0, 0.1);
     }
   }
+}
+
+}  // namespace
+}  // namespace pg::payload
+
+namespace pg::payload {
+namespace {
+
+TEST(PayloadMjcf, CheckedInSeedModelIsTheGeneratorsDefault) {
+  // mjcf/payload_cross4.xml is the model.xml a default run writes (Table 1,
+  // Table 3's square, 2.5 kg); regenerate it from a run after a change
+  std::ifstream in(MjcfPath("payload_cross4.xml"));
+  std::stringstream file;
+  file << in.rdbuf();
+  const PayloadSetup s;
+  MjcfOptions o;
+  o.timestep_s = s.sim.timestep_s;
+  o.integrator = s.sim.integrator;
+  o.target_m = s.target_m;
+  EXPECT_EQ(file.str(), PayloadMjcf(s.quad, s.frame, o));
+  EXPECT_NO_THROW(LoadModelFile(MjcfPath("payload_cross4.xml")));
 }
 
 }  // namespace
