@@ -27,65 +27,49 @@
       <geom name="q1" type="box" pos="-1.25 -1.25 0" euler="0 0 0" size="0.08 0.08 0.04" rgba="0.2 0.2 0.2 1" contype="0" conaffinity="0"/>
       <geom type="capsule" fromto="-1.6699999999999999 -1.25 0 -0.83000000000000007 -1.25 0" size="0.015" rgba=".3 .3 .3 1" contype="0" conaffinity="0"/>
       <geom type="capsule" fromto="-1.25 -1.6699999999999999 0 -1.25 -0.83000000000000007 0" size="0.015" rgba=".3 .3 .3 1" contype="0" conaffinity="0"/>
-      <geom type="cylinder" pos="-1.25 -0.83000000000000007 0.029999999999999999" size="0.16800000000000001 0.005" rgba="0.9 0.2 0.2 0.6" contype="0" conaffinity="0"/>
-      <site name="q1_r1" pos="-1.25 -0.83000000000000007 0.029999999999999999" euler="0 0 0" size="0.01"/>
-      <geom type="cylinder" pos="-0.83000000000000007 -1.25 0.029999999999999999" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6" contype="0" conaffinity="0"/>
-      <site name="q1_r2" pos="-0.83000000000000007 -1.25 0.029999999999999999" euler="0 0 0" size="0.01"/>
-      <geom type="cylinder" pos="-1.25 -1.6699999999999999 0.029999999999999999" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6" contype="0" conaffinity="0"/>
-      <site name="q1_r3" pos="-1.25 -1.6699999999999999 0.029999999999999999" euler="0 0 0" size="0.01"/>
-      <geom type="cylinder" pos="-1.6699999999999999 -1.25 0.029999999999999999" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6" contype="0" conaffinity="0"/>
-      <site name="q1_r4" pos="-1.6699999999999999 -1.25 0.029999999999999999" euler="0 0 0" size="0.01"/>
+      <site name="q1_r1" type="cylinder" pos="-1.25 -0.83000000000000007 0.029999999999999999" euler="0 0 0" size="0.16800000000000001 0.005" rgba="0.9 0.2 0.2 0.6"/>
+      <site name="q1_r2" type="cylinder" pos="-0.83000000000000007 -1.25 0.029999999999999999" euler="0 0 0" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6"/>
+      <site name="q1_r3" type="cylinder" pos="-1.25 -1.6699999999999999 0.029999999999999999" euler="0 0 0" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6"/>
+      <site name="q1_r4" type="cylinder" pos="-1.6699999999999999 -1.25 0.029999999999999999" euler="0 0 0" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6"/>
       <geom name="q2" type="box" pos="1.25 -1.25 0" euler="0 0 0" size="0.08 0.08 0.04" rgba="0.2 0.2 0.2 1" contype="0" conaffinity="0"/>
       <geom type="capsule" fromto="0.83000000000000007 -1.25 0 1.6699999999999999 -1.25 0" size="0.015" rgba=".3 .3 .3 1" contype="0" conaffinity="0"/>
       <geom type="capsule" fromto="1.25 -1.6699999999999999 0 1.25 -0.83000000000000007 0" size="0.015" rgba=".3 .3 .3 1" contype="0" conaffinity="0"/>
-      <geom type="cylinder" pos="1.25 -0.83000000000000007 0.029999999999999999" size="0.16800000000000001 0.005" rgba="0.9 0.2 0.2 0.6" contype="0" conaffinity="0"/>
-      <site name="q2_r1" pos="1.25 -0.83000000000000007 0.029999999999999999" euler="0 0 0" size="0.01"/>
-      <geom type="cylinder" pos="1.6699999999999999 -1.25 0.029999999999999999" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6" contype="0" conaffinity="0"/>
-      <site name="q2_r2" pos="1.6699999999999999 -1.25 0.029999999999999999" euler="0 0 0" size="0.01"/>
-      <geom type="cylinder" pos="1.25 -1.6699999999999999 0.029999999999999999" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6" contype="0" conaffinity="0"/>
-      <site name="q2_r3" pos="1.25 -1.6699999999999999 0.029999999999999999" euler="0 0 0" size="0.01"/>
-      <geom type="cylinder" pos="0.83000000000000007 -1.25 0.029999999999999999" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6" contype="0" conaffinity="0"/>
-      <site name="q2_r4" pos="0.83000000000000007 -1.25 0.029999999999999999" euler="0 0 0" size="0.01"/>
+      <site name="q2_r1" type="cylinder" pos="1.25 -0.83000000000000007 0.029999999999999999" euler="0 0 0" size="0.16800000000000001 0.005" rgba="0.9 0.2 0.2 0.6"/>
+      <site name="q2_r2" type="cylinder" pos="1.6699999999999999 -1.25 0.029999999999999999" euler="0 0 0" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6"/>
+      <site name="q2_r3" type="cylinder" pos="1.25 -1.6699999999999999 0.029999999999999999" euler="0 0 0" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6"/>
+      <site name="q2_r4" type="cylinder" pos="0.83000000000000007 -1.25 0.029999999999999999" euler="0 0 0" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6"/>
       <geom name="q3" type="box" pos="1.25 1.25 0" euler="0 0 0" size="0.08 0.08 0.04" rgba="0.2 0.2 0.2 1" contype="0" conaffinity="0"/>
       <geom type="capsule" fromto="0.83000000000000007 1.25 0 1.6699999999999999 1.25 0" size="0.015" rgba=".3 .3 .3 1" contype="0" conaffinity="0"/>
       <geom type="capsule" fromto="1.25 0.83000000000000007 0 1.25 1.6699999999999999 0" size="0.015" rgba=".3 .3 .3 1" contype="0" conaffinity="0"/>
-      <geom type="cylinder" pos="1.25 1.6699999999999999 0.029999999999999999" size="0.16800000000000001 0.005" rgba="0.9 0.2 0.2 0.6" contype="0" conaffinity="0"/>
-      <site name="q3_r1" pos="1.25 1.6699999999999999 0.029999999999999999" euler="0 0 0" size="0.01"/>
-      <geom type="cylinder" pos="1.6699999999999999 1.25 0.029999999999999999" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6" contype="0" conaffinity="0"/>
-      <site name="q3_r2" pos="1.6699999999999999 1.25 0.029999999999999999" euler="0 0 0" size="0.01"/>
-      <geom type="cylinder" pos="1.25 0.83000000000000007 0.029999999999999999" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6" contype="0" conaffinity="0"/>
-      <site name="q3_r3" pos="1.25 0.83000000000000007 0.029999999999999999" euler="0 0 0" size="0.01"/>
-      <geom type="cylinder" pos="0.83000000000000007 1.25 0.029999999999999999" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6" contype="0" conaffinity="0"/>
-      <site name="q3_r4" pos="0.83000000000000007 1.25 0.029999999999999999" euler="0 0 0" size="0.01"/>
+      <site name="q3_r1" type="cylinder" pos="1.25 1.6699999999999999 0.029999999999999999" euler="0 0 0" size="0.16800000000000001 0.005" rgba="0.9 0.2 0.2 0.6"/>
+      <site name="q3_r2" type="cylinder" pos="1.6699999999999999 1.25 0.029999999999999999" euler="0 0 0" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6"/>
+      <site name="q3_r3" type="cylinder" pos="1.25 0.83000000000000007 0.029999999999999999" euler="0 0 0" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6"/>
+      <site name="q3_r4" type="cylinder" pos="0.83000000000000007 1.25 0.029999999999999999" euler="0 0 0" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6"/>
       <geom name="q4" type="box" pos="-1.25 1.25 0" euler="0 0 0" size="0.08 0.08 0.04" rgba="0.2 0.2 0.2 1" contype="0" conaffinity="0"/>
       <geom type="capsule" fromto="-1.6699999999999999 1.25 0 -0.83000000000000007 1.25 0" size="0.015" rgba=".3 .3 .3 1" contype="0" conaffinity="0"/>
       <geom type="capsule" fromto="-1.25 0.83000000000000007 0 -1.25 1.6699999999999999 0" size="0.015" rgba=".3 .3 .3 1" contype="0" conaffinity="0"/>
-      <geom type="cylinder" pos="-1.25 1.6699999999999999 0.029999999999999999" size="0.16800000000000001 0.005" rgba="0.9 0.2 0.2 0.6" contype="0" conaffinity="0"/>
-      <site name="q4_r1" pos="-1.25 1.6699999999999999 0.029999999999999999" euler="0 0 0" size="0.01"/>
-      <geom type="cylinder" pos="-0.83000000000000007 1.25 0.029999999999999999" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6" contype="0" conaffinity="0"/>
-      <site name="q4_r2" pos="-0.83000000000000007 1.25 0.029999999999999999" euler="0 0 0" size="0.01"/>
-      <geom type="cylinder" pos="-1.25 0.83000000000000007 0.029999999999999999" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6" contype="0" conaffinity="0"/>
-      <site name="q4_r3" pos="-1.25 0.83000000000000007 0.029999999999999999" euler="0 0 0" size="0.01"/>
-      <geom type="cylinder" pos="-1.6699999999999999 1.25 0.029999999999999999" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6" contype="0" conaffinity="0"/>
-      <site name="q4_r4" pos="-1.6699999999999999 1.25 0.029999999999999999" euler="0 0 0" size="0.01"/>
+      <site name="q4_r1" type="cylinder" pos="-1.25 1.6699999999999999 0.029999999999999999" euler="0 0 0" size="0.16800000000000001 0.005" rgba="0.9 0.2 0.2 0.6"/>
+      <site name="q4_r2" type="cylinder" pos="-0.83000000000000007 1.25 0.029999999999999999" euler="0 0 0" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6"/>
+      <site name="q4_r3" type="cylinder" pos="-1.25 0.83000000000000007 0.029999999999999999" euler="0 0 0" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6"/>
+      <site name="q4_r4" type="cylinder" pos="-1.6699999999999999 1.25 0.029999999999999999" euler="0 0 0" size="0.16800000000000001 0.005" rgba="0.6 0.6 0.6 0.6"/>
     </body>
   </worldbody>
   <actuator>
-    <general name="q1_r1" site="q1_r1" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
-    <general name="q1_r2" site="q1_r2" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
-    <general name="q1_r3" site="q1_r3" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
-    <general name="q1_r4" site="q1_r4" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
-    <general name="q2_r1" site="q2_r1" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
-    <general name="q2_r2" site="q2_r2" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
-    <general name="q2_r3" site="q2_r3" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
-    <general name="q2_r4" site="q2_r4" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
-    <general name="q3_r1" site="q3_r1" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
-    <general name="q3_r2" site="q3_r2" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
-    <general name="q3_r3" site="q3_r3" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
-    <general name="q3_r4" site="q3_r4" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
-    <general name="q4_r1" site="q4_r1" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
-    <general name="q4_r2" site="q4_r2" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
-    <general name="q4_r3" site="q4_r3" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
-    <general name="q4_r4" site="q4_r4" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
+    <general name="q1_r1" joint="frame" gear="0 0 0 0 0 0" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
+    <general name="q1_r2" joint="frame" gear="0 0 0 0 0 0" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
+    <general name="q1_r3" joint="frame" gear="0 0 0 0 0 0" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
+    <general name="q1_r4" joint="frame" gear="0 0 0 0 0 0" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
+    <general name="q2_r1" joint="frame" gear="0 0 0 0 0 0" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
+    <general name="q2_r2" joint="frame" gear="0 0 0 0 0 0" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
+    <general name="q2_r3" joint="frame" gear="0 0 0 0 0 0" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
+    <general name="q2_r4" joint="frame" gear="0 0 0 0 0 0" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
+    <general name="q3_r1" joint="frame" gear="0 0 0 0 0 0" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
+    <general name="q3_r2" joint="frame" gear="0 0 0 0 0 0" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
+    <general name="q3_r3" joint="frame" gear="0 0 0 0 0 0" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
+    <general name="q3_r4" joint="frame" gear="0 0 0 0 0 0" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
+    <general name="q4_r1" joint="frame" gear="0 0 0 0 0 0" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
+    <general name="q4_r2" joint="frame" gear="0 0 0 0 0 0" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
+    <general name="q4_r3" joint="frame" gear="0 0 0 0 0 0" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
+    <general name="q4_r4" joint="frame" gear="0 0 0 0 0 0" dyntype="filter" dynprm="0.02" gainprm="0" ctrllimited="true" ctrlrange="0 2500"/>
   </actuator>
 </mujoco>

@@ -5,7 +5,11 @@
 
 namespace pg::payload {
 
-std::string QuadName(int quad) { return "q" + std::to_string(quad + 1); }
+std::string QuadName(int quad) {
+  std::string name = std::to_string(quad + 1);
+  name.insert(name.begin(), 'q');
+  return name;
+}
 std::string RotorName(int quad, int rotor) {
   return QuadName(quad) + "_r" + std::to_string(rotor + 1);
 }
@@ -72,13 +76,12 @@ void Quad(std::ostringstream& x, const QuadParams& q, const Attachment& a,
     << at(0, l, 0) << "\" size=\"0.015\" rgba=\".3 .3 .3 1\"" << kNoContact
     << "/>\n";
   const double rx[4] = {0, l, 0, -l}, ry[4] = {l, 0, -l, 0};
+  // the rotor disks are the rotor sites (a site costs less than a geom)
   for (int k = 0; k < 4; ++k) {
     const char* rgba = k == 0 ? "0.9 0.2 0.2 0.6" : "0.6 0.6 0.6 0.6";
-    x << "      <geom type=\"cylinder\" pos=\"" << at(rx[k], ry[k], 0.03)
-      << "\" size=\"" << Num(0.4 * l) << " 0.005\" rgba=\"" << rgba << "\""
-      << kNoContact << "/>\n"
-      << "      <site name=\"" << RotorName(i, k) << "\" pos=\""
-      << at(rx[k], ry[k], 0.03) << yaw << " size=\"0.01\"/>\n";
+    x << "      <site name=\"" << RotorName(i, k) << "\" type=\"cylinder\" "
+      << "pos=\"" << at(rx[k], ry[k], 0.03) << yaw << " size=\"" << Num(0.4 * l)
+      << " 0.005\" rgba=\"" << rgba << "\"/>\n";
   }
 }
 
@@ -112,8 +115,9 @@ std::string PayloadMjcf(const QuadParams& q, const FrameParams& f,
   for (size_t i = 0; i < body.attachments.size(); ++i) {
     for (int k = 0; k < 4; ++k) {
       x << "    <general name=\"" << RotorName(static_cast<int>(i), k)
-        << "\" site=\"" << RotorName(static_cast<int>(i), k)
-        << "\" dyntype=\"filter\" dynprm=\"" << Num(q.rotor_tau_s)
+        << "\" joint=\"frame\" gear=\"0 0 0 0 0 0\" dyntype=\"filter\" "
+           "dynprm=\""
+        << Num(q.rotor_tau_s)
         << "\" gainprm=\"0\" ctrllimited=\"true\" ctrlrange=\""
         << Num(q.rotor_min_rad_s) << " " << Num(q.rotor_max_rad_s) << "\"/>\n";
     }

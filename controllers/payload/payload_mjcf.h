@@ -6,7 +6,9 @@
 // actuator of the same name whose ctrl is the commanded rotor speed
 // [rad/s] (clamped to the rotor-speed limits) and whose activation is the
 // rotor speed after the first-order lag (dyntype filter); the actuators
-// apply no force themselves (RotorForces does, from the activations).
+// apply no force themselves (zero gain and gear on the free joint, the
+// cheapest transmission; RotorForces applies the rotors' forces from the
+// activations).
 // The frame body's origin is the centre of mass. Mocap bodies "target" and
 // "wind_arrow" are drawn only. No geom collides.
 #ifndef PG_CONTROLLERS_PAYLOAD_PAYLOAD_MJCF_H_
