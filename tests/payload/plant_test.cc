@@ -154,3 +154,56 @@ TEST(PayloadMjcf, CheckedInSeedModelIsTheGeneratorsDefault) {
 
 }  // namespace
 }  // namespace pg::payload
+
+namespace pg::payload {
+namespace {
+
+TEST(PayloadWind, DragModeForceIsQuadraticInTheRelativeAirVelocity) {
+  PayloadSetup s;
+  s.wind.mode = "drag";
+  s.start_attitude_rad = {0, 0, 0};
+  PayloadSim p(s, 1);
+  const mjModel* m = p.sim().model();
+  mjData* d = p.sim().data();
+  for (int k = 0; k < m->na; ++k) d->act[k] = d->ctrl[k] = 0;  // no thrust
+  d->time = 30.0;  // eq. (34): air at (0.5, 0, -0.5) m/s, frame at rest
+  mj_forward(m, d);
+  const double k = s.wind.drag_n_s2_m2, w = std::sqrt(0.5);
+  const double mass = p.plant_body().mass_kg;
+  EXPECT_NEAR(d->qacc[0], k * w * 0.5 / mass, 1e-9);
+  EXPECT_NEAR(d->qacc[1], 0, 1e-9);
+  EXPECT_NEAR(d->qacc[2], -k * w * 0.5 / mass - 9.81, 1e-9);
+}
+
+TEST(PayloadWind, TurbulenceHasTheDrydenIntensityAndTimeConstant) {
+  // sigma 2 m/s, L / V = 6 s, 2000 s at 10 ms: about 330 correlation
+  // times, so the sample standard deviation is within ~4 % (10 % allowed)
+  // and the autocorrelation at one time constant near exp(-1)
+  WindParams w;
+  w.mode = "drag";
+  w.turbulence_sigma_m_s = 2.0;
+  w.turbulence_length_m = 30.0;
+  w.airspeed_m_s = 5.0;
+  Turbulence turb(w, 9);
+  const std::string xml =
+      "<mujoco><option timestep=\"0.01\"/><worldbody/></mujoco>";
+  ModelPtr m = LoadModelString(xml, "turbulence");
+  const int n = 200000, lag = 600;  // 6 s
+  std::vector<std::array<double, 3>> v(n);
+  for (int k = 0; k < n; ++k) {
+    turb.Advance(m.get(), nullptr);
+    v[k] = turb.velocity();
+  }
+  for (int a = 0; a < 3; ++a) {
+    double s2 = 0, c = 0;
+    for (int k = 0; k < n; ++k) s2 += v[k][a] * v[k][a];
+    for (int k = 0; k + lag < n; ++k) c += v[k][a] * v[k + lag][a];
+    s2 /= n;
+    c /= n - lag;
+    EXPECT_NEAR(std::sqrt(s2), 2.0, 0.2) << a;
+    EXPECT_NEAR(c / s2, std::exp(-1.0), 0.12) << a;
+  }
+}
+
+}  // namespace
+}  // namespace pg::payload
