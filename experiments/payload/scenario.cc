@@ -75,8 +75,15 @@ PayloadSetup PayloadSetupFromParams(const ParamSet& p) {
     throw Error("fault.quad = " + std::to_string(s.fault_quad) +
                 " but frame.quads = " + std::to_string(s.frame.quads));
   }
-  if (s.estimator.control_period_s < s.sim.timestep_s * (1 - 1e-9)) {
-    throw Error("control.period_s must be at least sim.timestep_s");
+  auto multiple = [](double a, double b) {
+    const double k = a / b;
+    return k > 0.5 && std::abs(k - std::round(k)) < 1e-9 * k;
+  };
+  if (!multiple(s.estimator.control_period_s, s.sim.timestep_s)) {
+    throw Error("control.period_s must be a whole multiple of sim.timestep_s");
+  }
+  if (!multiple(s.estimator.sensor_period_s, s.estimator.control_period_s)) {
+    throw Error("sensor.period_s must be a whole multiple of control.period_s");
   }
   RawAttachments(s.frame);  // throws for a layout that cannot hold N
   return s;

@@ -38,7 +38,9 @@ set(pg_param_cases
   "ball_throw|sim.timestep=0.001|'sim.timestep' is now 'sim.timestep_s'"
   "cf_attitude_analysis|plant.mass=0.03|'plant.mass' is now 'crazyflie.mass_kg'"
   "cf_sysid|stand.dt=0.001|'stand.dt' is now 'stand.timestep_s'"
-  "cf_sysid|sim.integrator=Euler|unknown parameter 'sim.integrator'")
+  "cf_sysid|sim.integrator=Euler|unknown parameter 'sim.integrator'"
+  "payload|frame.quads=3|frame.layout = square holds 4 quadrotors"
+  "payload|sensor.period_s=0.00015|sensor.period_s must be a whole multiple")
 foreach(case ${pg_param_cases})
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 exp)
