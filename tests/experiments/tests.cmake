@@ -21,7 +21,7 @@ add_executable(failure_check ${CMAKE_CURRENT_LIST_DIR}/failure_check.cc)
 target_link_libraries(failure_check PRIVATE pg_core)
 set_target_properties(failure_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${CMAKE_BINARY_DIR}/tests)
-foreach(exp ball_throw swarm_flight)
+foreach(exp ball_throw swarm_flight payload)
   if(TARGET ${exp})
     add_test(NAME failure.${exp}
              COMMAND failure_check $<TARGET_FILE:${exp}>
