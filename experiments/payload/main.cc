@@ -49,6 +49,30 @@ void DrawWind(PayloadSim& p) {
   for (int i = 0; i < 4; ++i) d->mocap_quat[4 * mocap + i] = q[i];
 }
 
+// chase view and overview, the target and the wind drawn
+void AddVideo(RunContext& ctx, const PayloadSetup& s, PayloadSim& p,
+              RunLoop& loop) {
+  loop.Add([&p](Simulation&) { DrawWind(p); }, loop.StepsPer(1.0 / 60));
+  DrawWind(p);
+  const std::string line = std::to_string(p.quads()) + " quadrotors, " +
+                           s.scenario + ", " + s.law +
+                           (s.estimator.enabled ? " + EKBF" : " on truth");
+  loop.Record(
+      std::make_unique<Recorder>(
+          p.sim().model(), ctx.folder.Path("payload.mp4"),
+          VideoOptionsFromParams(ctx.params),
+          std::vector<CameraView>{CameraView::Tracking("frame", 9, 135, -25),
+                                  CameraView::Free(1.6, 1.6, 1.0, 12, 60, -30)},
+          2),
+      [&p, line] {
+        const auto w = p.Wind(p.sim().time());
+        return std::vector<std::string>{
+            line, "wind " + FormatReadable(w[0], 2) + " " +
+                      FormatReadable(w[1], 2) + " " + FormatReadable(w[2], 2) +
+                      " (blue arrow)"};
+      });
+}
+
 void Run(RunContext& ctx) {
   const PayloadSetup s = PayloadSetupFromParams(ctx.params);
   PayloadSim p(s, ctx.seed);
@@ -61,27 +85,7 @@ void Run(RunContext& ctx) {
   loop.Add([&](Simulation&) { traces.Add(p); }, log_every);
   loop.Log(ctx.folder.Path("payload.csv"), LogColumns(p.quads()), log_every,
            [&](std::vector<double>& row) { LogRow(p, row); });
-  if (ctx.video) {
-    loop.Add([&](Simulation&) { DrawWind(p); }, loop.StepsPer(1.0 / 60));
-    DrawWind(p);
-    const std::string line = std::to_string(p.quads()) + " quadrotors, " +
-                             s.scenario + ", " + s.law +
-                             (s.estimator.enabled ? " + EKBF" : " on truth");
-    loop.Record(std::make_unique<Recorder>(
-                    p.sim().model(), ctx.folder.Path("payload.mp4"),
-                    VideoOptionsFromParams(ctx.params),
-                    std::vector<CameraView>{
-                        CameraView::Tracking("frame", 9, 135, -25),
-                        CameraView::Free(1.6, 1.6, 1.0, 12, 60, -30)},
-                    2),
-                [&p, line] {
-                  const auto w = p.Wind(p.sim().time());
-                  return std::vector<std::string>{
-                      line, "wind " + FormatReadable(w[0], 2) + " " +
-                                FormatReadable(w[1], 2) + " " +
-                                FormatReadable(w[2], 2) + " (blue arrow)"};
-                });
-  }
+  if (ctx.video) AddVideo(ctx, s, p, loop);
   const RunResult r = loop.Run();
   PutSummary(ctx.metrics, metrics.Finish(p));
   ctx.metrics["quads"] = p.quads();

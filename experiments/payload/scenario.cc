@@ -108,8 +108,7 @@ PayloadSim::PayloadSim(const PayloadSetup& s, std::uint64_t seed) : s_(s) {
   o.integrator = s.sim.integrator;
   o.target_m = s.target_m;
   xml_ = PayloadMjcf(s.quad, s.frame, o);
-  ModelPtr model = LoadModelString(xml_, "payload_cross");
-  sim_ = std::make_unique<Simulation>(model);
+  sim_ = std::make_unique<Simulation>(LoadModelString(xml_, "payload_cross"));
   plant_ = MakeCoupledBody(s.quad, s.frame, s.frame.payload_mass_kg);
   const CoupledBody design_body =
       MakeCoupledBody(s.quad, s.frame, s.frame.design_payload_mass_kg);
@@ -124,19 +123,24 @@ PayloadSim::PayloadSim(const PayloadSetup& s, std::uint64_t seed) : s_(s) {
   sim_->AddPlantState(turb);
   wind_ = std::make_shared<WindForce>(s.wind, turb);
   sim_->AddForceModel(wind_);
-  const Allocator alloc(design_body.attachments, s.weights);
-  for (int i = 0; i < n; ++i) {
+  AddAgents(Allocator(design_body.attachments, s.weights), seed);
+  SetInitialState();
+  sim_->Start();
+}
+
+void PayloadSim::AddAgents(const Allocator& alloc, std::uint64_t seed) {
+  for (int i = 0; i < alloc.quads(); ++i) {
     AgentSetup a;
     a.quad = i;
-    a.quads = n;
-    a.quad_params = s.quad;
+    a.quads = alloc.quads();
+    a.quad_params = s_.quad;
     a.design = design_;
     a.share = alloc.Share(i);
-    a.law = s.law;
-    a.sosmc = s.sosmc;
-    a.pid = s.pid;
-    a.limits = s.limits;
-    a.estimator = s.estimator;
+    a.law = s_.law;
+    a.sosmc = s_.sosmc;
+    a.pid = s_.pid;
+    a.limits = s_.limits;
+    a.estimator = s_.estimator;
     a.reference = [setup = s_](double t) {
       return ScenarioReference(setup, t);
     };
@@ -144,19 +148,20 @@ PayloadSim::PayloadSim(const PayloadSetup& s, std::uint64_t seed) : s_(s) {
     agents_.push_back(std::make_shared<Agent>(a));
     sim_->AddController(agents_.back());
   }
-  // initial state: at rest, the seed's attitude, rotors at the design hover
+}
+
+// at rest, the seed's attitude, rotors at the design's hover speed
+void PayloadSim::SetInitialState() {
   joint_ = FindFreeJoint(sim_->model(), "frame");
-  const auto& e = s.start_attitude_rad;
-  const Reference r0 = ScenarioReference(s, 0);
+  const auto& e = s_.start_attitude_rad;
   const std::array<double, 3> p0 =
-      s.scenario == "trajectory" ? r0.pos : s.start_m;
+      s_.scenario == "trajectory" ? ScenarioReference(s_, 0).pos : s_.start_m;
   SetFreeState(sim_->model(), sim_->data(), joint_, p0,
                QuatFromEuler(e[0], e[1], e[2]), {0, 0, 0}, {0, 0, 0});
   const double hover = std::sqrt(design_.mass_kg * design_.gravity_m_s2 /
-                                 (4.0 * n * s.quad.thrust_factor_n_s2));
+                                 (4.0 * quads() * s_.quad.thrust_factor_n_s2));
   for (int k = 0; k < sim_->model()->na; ++k) sim_->data()->act[k] = hover;
   for (int k = 0; k < sim_->model()->nu; ++k) sim_->data()->ctrl[k] = hover;
-  sim_->Start();
 }
 
 Vec12 PayloadSim::Truth() const {
@@ -205,6 +210,11 @@ void RunMetrics::Add(const PayloadSim& p) {
   if (p.setup().scenario == "thrust_loss" && t >= p.setup().fault_time_s) {
     att_fault_ = std::max(att_fault_, tilt);
   }
+  AddInputs(p);
+  if (p.setup().estimator.enabled) AddEstimate(p, x);
+}
+
+void RunMetrics::AddInputs(const PayloadSim& p) {
   for (int i = 0; i < p.quads(); ++i) {
     const auto& c = p.agent(i).rotor_command();
     for (int k = 0; k < 4; ++k) {
@@ -214,16 +224,18 @@ void RunMetrics::Add(const PayloadSim& p) {
       max_rotor_ = std::max(max_rotor_, p.RotorSpeed(i, k));
     }
   }
-  if (p.setup().estimator.enabled) {
-    const Vec12 d = p.agent(0).estimate() - x;
-    for (int g = 0; g < 4; ++g) {
-      // angles (0, 2, 4), rates (1, 3, 5), positions (6, 8, 10), velocities
-      const int base = g < 2 ? g : 6 + (g - 2);
-      for (int k = 0; k < 3; ++k)
-        ekbf_sq_[g] += d[base + 2 * k] * d[base + 2 * k];
+}
+
+// angles (0, 2, 4), rates (1, 3, 5), positions (6, 8, 10), velocities
+void RunMetrics::AddEstimate(const PayloadSim& p, const Vec12& x) {
+  const Vec12 d = p.agent(0).estimate() - x;
+  for (int g = 0; g < 4; ++g) {
+    const int base = g < 2 ? g : 6 + (g - 2);
+    for (int k = 0; k < 3; ++k) {
+      ekbf_sq_[g] += d[base + 2 * k] * d[base + 2 * k];
     }
-    ++n_ekbf_;
   }
+  ++n_ekbf_;
 }
 
 RunMetrics::Summary RunMetrics::Finish(const PayloadSim& p) const {

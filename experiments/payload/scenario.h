@@ -89,6 +89,9 @@ class PayloadSim {
   const std::string& mjcf() const { return xml_; }
 
  private:
+  void AddAgents(const Allocator& alloc, std::uint64_t seed);
+  void SetInitialState();
+
   PayloadSetup s_;
   std::unique_ptr<Simulation> sim_;
   std::vector<std::shared_ptr<Agent>> agents_;
@@ -120,6 +123,9 @@ class RunMetrics {
   Summary Finish(const PayloadSim& p) const;
 
  private:
+  void AddInputs(const PayloadSim& p);
+  void AddEstimate(const PayloadSim& p, const Vec12& x);
+
   std::array<double, 3> start_{}, target_{};
   double t_last_out_ = 0;
   bool ever_out_ = false;
