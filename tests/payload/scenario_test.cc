@@ -34,6 +34,21 @@ TEST(PayloadScenario, PointToPointSettlesWithinTheSeedsFiveSeconds) {
   }
 }
 
+TEST(PayloadScenario, OtherFramesSettleAsWell) {
+  // the same bound off the seed's square: rings of 3, 6, 8 and five
+  // quadrotors at random points and yaws (allocation by eq. (15))
+  const std::pair<const char*, int> frames[] = {
+      {"ring", 3}, {"ring", 6}, {"ring", 8}, {"random", 5}};
+  for (const auto& [layout, n] : frames) {
+    PayloadSetup s;
+    s.frame.layout = layout;
+    s.frame.quads = n;
+    const auto r = Fly(s, 2, 7.0);
+    EXPECT_LT(r.settling_time_s, 5.0) << layout << " " << n;
+    EXPECT_LT(r.steady_error_m, 0.1) << layout << " " << n;
+  }
+}
+
 TEST(PayloadScenario, ThrustLossKeepsTheFrameNearLevel) {
   PayloadSetup s;
   s.scenario = "thrust_loss";
