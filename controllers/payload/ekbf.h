@@ -56,14 +56,18 @@ class Ekbf {
   // Update with h(x) = x, H = I (M == N) and a diagonal R (the seed's H =
   // I_12, R_k diagonal): the same result as Update, taken one component at
   // a time (exact for uncorrelated measurement noise).
+  // Only the lower triangle is updated in the loop (half the work), the
+  // upper one is mirrored at the end.
   void UpdateIdentityDiagonal(const State& z, const State& r_diag) {
     for (int i = 0; i < N; ++i) {
-      const State pc = p_.col(i);
+      State pc;  // column i of the symmetric P, from its lower triangle
+      for (int j = 0; j < i; ++j) pc[j] = p_(i, j);
+      pc.tail(N - i) = p_.col(i).tail(N - i);
       const double s = pc[i] + r_diag[i];
-      const State k = pc / s;
-      x_ += k * (z[i] - x_[i]);
-      p_.noalias() -= k * pc.transpose();
+      x_ += pc * ((z[i] - x_[i]) / s);
+      p_.template selfadjointView<Eigen::Lower>().rankUpdate(pc, -1.0 / s);
     }
+    p_.template triangularView<Eigen::StrictlyUpper>() = p_.transpose();
   }
 
   const State& x() const { return x_; }
