@@ -24,3 +24,5 @@ add_executable(bench_memory memory_bench.cc)
 target_compile_options(bench_memory PRIVATE ${PG_WARNINGS})
 set_target_properties(bench_memory PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${CMAKE_BINARY_DIR}/bench)
+pg_add_bench(bench_payload payload_bench.cc)
+target_link_libraries(bench_payload PRIVATE pg_payload)

@@ -21,7 +21,7 @@ add_executable(failure_check ${CMAKE_CURRENT_LIST_DIR}/failure_check.cc)
 target_link_libraries(failure_check PRIVATE pg_core)
 set_target_properties(failure_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${CMAKE_BINARY_DIR}/tests)
-foreach(exp ball_throw swarm_flight hunt)
+foreach(exp ball_throw swarm_flight hunt payload)
   if(TARGET ${exp})
     add_test(NAME failure.${exp}
              COMMAND failure_check $<TARGET_FILE:${exp}>
@@ -50,7 +50,9 @@ set(pg_param_cases
   "pingpong|launcher.speed=5|'launcher.speed' is now 'launcher.speed_m_s'"
   "pingpong|aero.drag_coefficient=0.5|'aero.drag_coefficient' is now 'ball.drag_coefficient'"
   "pingpong|sim.timestep=0.0005|'sim.timestep' is now 'sim.timestep_s'"
-  "pingpong|sim.integrator=RK4|unknown parameter 'sim.integrator'")
+  "pingpong|sim.integrator=RK4|unknown parameter 'sim.integrator'"
+  "payload|frame.quads=3|frame.layout = square holds 4 quadrotors"
+  "payload|sensor.period_s=0.00015|sensor.period_s must be a whole multiple")
 foreach(case ${pg_param_cases})
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 exp)
