@@ -321,49 +321,60 @@ std::vector<std::array<double, 3>> Flight::AccelStarts(std::uint64_t seed) {
                 });
 }
 
+std::shared_ptr<formation::AgentLaw> Flight::MakeBearingLaw(
+    std::uint64_t seed, std::vector<std::array<double, 3>>& starts) {
+  formation_ = std::make_unique<formation::Formation>(TargetFormation(cfg_));
+  starts = BearingStarts(seed);
+  formation::BearingAgentConfig bc;
+  bc.gain_m_s = cfg_.gain_m_s;
+  bc.planar = formation_->dimension == 2;
+  bc.height_m = cfg_.schedule.height_m;
+  bearing_ = std::make_shared<formation::BearingAgents>(
+      formation_->graph,
+      formation::TargetBearings(formation_->graph, formation_->target), bc);
+  return bearing_;
+}
+
+std::shared_ptr<formation::AgentLaw> Flight::MakeAccelLaw(
+    std::uint64_t seed, std::vector<std::array<double, 3>>& starts) {
+  starts = AccelStarts(seed);
+  formation::AccelAgentConfig ac = cfg_.accel;
+  ac.controller = cfg_.accel_controller == "tilt"
+                      ? formation::AccelerationController::kTilt
+                      : formation::AccelerationController::kVelocity;
+  ac.height_m = cfg_.schedule.height_m;
+  accel_ = std::make_shared<formation::AccelAgents>(
+      formation::HennebergGraph(formation::SeedSquareSteps()),
+      SeedSquare(cfg_.accel_side_m), ac);
+  return accel_;
+}
+
+std::shared_ptr<formation::AgentLaw> Flight::MakeContainmentLaw(
+    std::uint64_t seed, std::vector<std::array<double, 3>>& starts) {
+  starts = ContainmentStarts(seed);
+  std::vector<Point2> leaders, followers;
+  for (int i = 0; i < static_cast<int>(starts.size()); ++i) {
+    (i < cfg_.leaders ? leaders : followers)
+        .push_back({starts[i][0], starts[i][1]});
+  }
+  containment_ = std::make_shared<formation::ContainmentAgents>(
+      leaders, formation::PlanContainment(leaders, followers, cfg_.levels),
+      cfg_.root_choice == "seed" ? formation::RootChoice::kNearestToSelf
+                                 : formation::RootChoice::kContinuous,
+      cfg_.motion, cfg_.schedule.height_m);
+  return containment_;
+}
+
 Flight::Flight(const Config& cfg, double duration_s, std::uint64_t seed,
                bool visuals)
     : cfg_(cfg) {
   cfg_.schedule.law_s = 0;
   cfg_.schedule.law_s = duration_s - cfg_.schedule.Overhead();
   std::vector<std::array<double, 3>> starts;
-  std::shared_ptr<formation::AgentLaw> law;
-  if (cfg_.mode == "bearing") {
-    formation_ = std::make_unique<formation::Formation>(TargetFormation(cfg_));
-    starts = BearingStarts(seed);
-    formation::BearingAgentConfig bc;
-    bc.gain_m_s = cfg_.gain_m_s;
-    bc.planar = formation_->dimension == 2;
-    bc.height_m = cfg_.schedule.height_m;
-    bearing_ = std::make_shared<formation::BearingAgents>(
-        formation_->graph,
-        formation::TargetBearings(formation_->graph, formation_->target), bc);
-    law = bearing_;
-  } else if (cfg_.mode == "accel") {
-    starts = AccelStarts(seed);
-    formation::AccelAgentConfig ac = cfg_.accel;
-    ac.controller = cfg_.accel_controller == "tilt"
-                        ? formation::AccelerationController::kTilt
-                        : formation::AccelerationController::kVelocity;
-    ac.height_m = cfg_.schedule.height_m;
-    accel_ = std::make_shared<formation::AccelAgents>(
-        formation::HennebergGraph(formation::SeedSquareSteps()),
-        SeedSquare(cfg_.accel_side_m), ac);
-    law = accel_;
-  } else {
-    starts = ContainmentStarts(seed);
-    std::vector<Point2> leaders, followers;
-    for (int i = 0; i < static_cast<int>(starts.size()); ++i) {
-      (i < cfg_.leaders ? leaders : followers)
-          .push_back({starts[i][0], starts[i][1]});
-    }
-    containment_ = std::make_shared<formation::ContainmentAgents>(
-        leaders, formation::PlanContainment(leaders, followers, cfg_.levels),
-        cfg_.root_choice == "seed" ? formation::RootChoice::kNearestToSelf
-                                   : formation::RootChoice::kContinuous,
-        cfg_.motion, cfg_.schedule.height_m);
-    law = containment_;
-  }
+  const std::shared_ptr<formation::AgentLaw> law =
+      cfg_.mode == "bearing" ? MakeBearingLaw(seed, starts)
+      : cfg_.mode == "accel" ? MakeAccelLaw(seed, starts)
+                             : MakeContainmentLaw(seed, starts);
   cf::SwarmSpec spec;
   spec.name = "formation";
   spec.plant = cf::PlantKind::kLean;

@@ -81,6 +81,14 @@ class Flight {
   std::vector<std::array<double, 3>> BearingStarts(std::uint64_t seed);
   std::vector<std::array<double, 3>> ContainmentStarts(std::uint64_t seed);
   std::vector<std::array<double, 3>> AccelStarts(std::uint64_t seed);
+  // each builds its mode's agents and fills the start positions
+  using StartList = std::vector<std::array<double, 3>>;
+  std::shared_ptr<formation::AgentLaw> MakeBearingLaw(std::uint64_t seed,
+                                                      StartList& starts);
+  std::shared_ptr<formation::AgentLaw> MakeAccelLaw(std::uint64_t seed,
+                                                    StartList& starts);
+  std::shared_ptr<formation::AgentLaw> MakeContainmentLaw(std::uint64_t seed,
+                                                          StartList& starts);
 
   Config cfg_;
   std::unique_ptr<formation::Formation> formation_;
