@@ -13,18 +13,43 @@ CoupledModel CoupledModel::From(const CoupledBody& b, int quads) {
   return m;
 }
 
+namespace {
+
+// What Derivative and Jacobian share: the inertia ratios of eq. (1), the
+// trigonometry of the attitude, the body rates and the thrust per mass.
+struct Terms {
+  std::array<double, 3> in;
+  double a1, a2, a3, jr, cf, sf, ct, st, cp, sp, p, q, r, t;
+};
+
+Terms Evaluate(const CoupledModel& m, const Vec12& x, const Vec4& u) {
+  const auto& in = m.inertia_kg_m2;
+  return {in,
+          (in[1] - in[2]) / in[0],
+          (in[0] - in[1]) / in[2],
+          (in[2] - in[0]) / in[1],
+          m.rotor_inertia_kg_m2,
+          std::cos(x[kPhi]),
+          std::sin(x[kPhi]),
+          std::cos(x[kTheta]),
+          std::sin(x[kTheta]),
+          std::cos(x[kPsi]),
+          std::sin(x[kPsi]),
+          x[kDPhi],
+          x[kDTheta],
+          x[kDPsi],
+          u[0] / m.mass_kg};
+}
+
+}  // namespace
+
 Vec12 CoupledModel::Derivative(const Vec12& x, const Vec4& u, double omega_res,
                                const Eigen::Matrix<double, 6, 1>& w) const {
-  const auto& in = inertia_kg_m2;
-  const double a1 = (in[1] - in[2]) / in[0];
-  const double a2 = (in[0] - in[1]) / in[2];
-  const double a3 = (in[2] - in[0]) / in[1];
-  const double jr = rotor_inertia_kg_m2;
-  const double cf = std::cos(x[kPhi]), sf = std::sin(x[kPhi]);
-  const double ct = std::cos(x[kTheta]), st = std::sin(x[kTheta]);
-  const double cp = std::cos(x[kPsi]), sp = std::sin(x[kPsi]);
-  const double p = x[kDPhi], q = x[kDTheta], r = x[kDPsi];
-  const double t = u[0] / mass_kg;
+  const Terms k = Evaluate(*this, x, u);
+  const auto& in = k.in;
+  const double a1 = k.a1, a2 = k.a2, a3 = k.a3, jr = k.jr, t = k.t;
+  const double cf = k.cf, sf = k.sf, ct = k.ct, st = k.st, cp = k.cp, sp = k.sp;
+  const double p = k.p, q = k.q, r = k.r;
   Vec12 d;
   d[kPhi] = p;
   d[kDPhi] = q * r * a1 + jr / in[0] * q * omega_res + u[1] / in[0] + w[3];
@@ -43,16 +68,11 @@ Vec12 CoupledModel::Derivative(const Vec12& x, const Vec4& u, double omega_res,
 
 Mat12 CoupledModel::Jacobian(const Vec12& x, const Vec4& u,
                              double omega_res) const {
-  const auto& in = inertia_kg_m2;
-  const double a1 = (in[1] - in[2]) / in[0];
-  const double a2 = (in[0] - in[1]) / in[2];
-  const double a3 = (in[2] - in[0]) / in[1];
-  const double jr = rotor_inertia_kg_m2;
-  const double cf = std::cos(x[kPhi]), sf = std::sin(x[kPhi]);
-  const double ct = std::cos(x[kTheta]), st = std::sin(x[kTheta]);
-  const double cp = std::cos(x[kPsi]), sp = std::sin(x[kPsi]);
-  const double p = x[kDPhi], q = x[kDTheta], r = x[kDPsi];
-  const double t = u[0] / mass_kg;
+  const Terms k = Evaluate(*this, x, u);
+  const auto& in = k.in;
+  const double a1 = k.a1, a2 = k.a2, a3 = k.a3, jr = k.jr, t = k.t;
+  const double cf = k.cf, sf = k.sf, ct = k.ct, st = k.st, cp = k.cp, sp = k.sp;
+  const double p = k.p, q = k.q, r = k.r;
   Mat12 f = Mat12::Zero();
   for (int i : {kPhi, kTheta, kPsi, kX, kY, kZ}) f(i, i + 1) = 1;
   f(kDPhi, kDTheta) = r * a1 + jr / in[0] * omega_res;

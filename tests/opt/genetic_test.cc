@@ -80,19 +80,8 @@ TEST(GeneticTest, BitIdenticalWhateverTheWorkers) {
       o.workers = workers;
       runs.push_back(MinimiseGa(testing::NoisySphere, Box(4, -3, 3), o));
     }
-    for (std::size_t k = 1; k < runs.size(); ++k) {
-      ASSERT_EQ(runs[k].evaluations, runs[0].evaluations);
-      for (std::size_t n = 0; n < runs[0].best_per_iteration.size(); ++n) {
-        EXPECT_EQ(std::bit_cast<std::uint64_t>(runs[k].best_per_iteration[n]),
-                  std::bit_cast<std::uint64_t>(runs[0].best_per_iteration[n]));
-        EXPECT_EQ(std::bit_cast<std::uint64_t>(runs[k].mean_per_iteration[n]),
-                  std::bit_cast<std::uint64_t>(runs[0].mean_per_iteration[n]));
-      }
-      for (int j = 0; j < 4; ++j) {
-        EXPECT_EQ(std::bit_cast<std::uint64_t>(runs[k].best_x[j]),
-                  std::bit_cast<std::uint64_t>(runs[0].best_x[j]));
-      }
-    }
+    for (std::size_t k = 1; k < runs.size(); ++k)
+      testing::ExpectBitIdentical(runs[k], runs[0]);
   }
 }
 

@@ -2,7 +2,10 @@
 #ifndef PG_TESTS_OPT_TEST_FUNCTIONS_H_
 #define PG_TESTS_OPT_TEST_FUNCTIONS_H_
 
+#include <gtest/gtest.h>
+
 #include <Eigen/Dense>
+#include <bit>
 #include <cstdint>
 
 #include "src/opt/problem.h"
@@ -31,6 +34,24 @@ inline double NoisySphere(const Eigen::VectorXd& x, std::uint64_t stream) {
   double f = x.squaredNorm();
   for (int k = 0; k < 8; ++k) f += 1e-3 * rng.Gaussian();
   return f;
+}
+
+// Two results equal bit for bit: the per-iteration best and mean, and the
+// best point (same evaluation count for the GA).
+inline void ExpectBitIdentical(const OptResult& a, const OptResult& b) {
+  ASSERT_EQ(a.best_per_iteration.size(), b.best_per_iteration.size());
+  ASSERT_EQ(a.evaluations, b.evaluations);
+  for (std::size_t n = 0; n < a.best_per_iteration.size(); ++n) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.best_per_iteration[n]),
+              std::bit_cast<std::uint64_t>(b.best_per_iteration[n]));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.mean_per_iteration[n]),
+              std::bit_cast<std::uint64_t>(b.mean_per_iteration[n]));
+  }
+  ASSERT_EQ(a.best_x.size(), b.best_x.size());
+  for (int j = 0; j < a.best_x.size(); ++j) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.best_x[j]),
+              std::bit_cast<std::uint64_t>(b.best_x[j]));
+  }
 }
 
 inline Bounds Box(int dim, double lo, double hi) {
