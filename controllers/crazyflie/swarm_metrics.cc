@@ -13,9 +13,7 @@ SwarmMetrics::SwarmMetrics(const Swarm& swarm, ReferenceFn reference,
       reference_(std::move(reference)),
       airborne_after_s_(airborne_after_s),
       min_sep_(INFINITY),
-      xs_(swarm.n()),
-      ys_(swarm.n()),
-      zs_(swarm.n()) {}
+      drones_(swarm.n(), BoundedTrace(4)) {}
 
 std::vector<std::string> SwarmMetrics::Columns() const {
   std::vector<std::string> c = {"t_s"};
@@ -58,9 +56,7 @@ void SwarmMetrics::Sample(std::vector<double>& row) {
       ++err_samples_;
     }
     max_tilt_ = std::max({max_tilt_, std::abs(rp[0]), std::abs(rp[1])});
-    xs_[i].push_back(pos[i][0]);
-    ys_[i].push_back(pos[i][1]);
-    zs_[i].push_back(pos[i][2]);
+    drones_[i].Add({t, pos[i][0], pos[i][1], pos[i][2]});
   }
   double sep = INFINITY;
   if (t > airborne_after_s_) {
@@ -73,9 +69,7 @@ void SwarmMetrics::Sample(std::vector<double>& row) {
     }
     min_sep_ = std::min(min_sep_, sep);
   }
-  t_log_.push_back(t);
-  sep_log_.push_back(sep);
-  err_log_.push_back(step_n ? std::sqrt(step_err / step_n) : NAN);
+  series_.Add({t, sep, step_n ? std::sqrt(step_err / step_n) : NAN});
 }
 
 void SwarmMetrics::Put(nlohmann::json& metrics) const {
@@ -91,19 +85,20 @@ void SwarmMetrics::SavePlots(
   PlotFigure top{"Top view", "x [m]", "y [m]", {}, true};
   PlotFigure height{"Height", "t [s]", "z [m]", {}};
   for (int i = 0; i < std::min(swarm_.n(), 16); ++i) {
-    top.series.push_back({DroneName(i), xs_[i], ys_[i]});
-    height.series.push_back({DroneName(i), t_log_, zs_[i]});
+    const BoundedTrace& d = drones_[i];
+    top.series.push_back({DroneName(i), d.column(1), d.column(2)});
+    height.series.push_back({DroneName(i), d.column(0), d.column(3)});
   }
   SavePlot(top, path_of("plots/top_view.png"));
   ::pg::SavePlots({height,
                    {"Tracking error (formation phase, RMS over drones)",
                     "t [s]",
                     "[m]",
-                    {{"RMS error", t_log_, err_log_}}},
+                    {{"RMS error", series_.column(0), series_.column(2)}}},
                    {"Minimum pairwise separation",
                     "t [s]",
                     "[m]",
-                    {{"min distance", t_log_, sep_log_}}}},
+                    {{"min distance", series_.column(0), series_.column(1)}}}},
                   path_of("plots/height_error_separation.png"));
 }
 

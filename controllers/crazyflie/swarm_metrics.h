@@ -13,6 +13,7 @@
 
 #include "controllers/crazyflie/formation.h"
 #include "controllers/crazyflie/swarm_builder.h"
+#include "src/io/trace.h"
 
 namespace pg::cf {
 
@@ -47,8 +48,9 @@ class SwarmMetrics {
   long err_samples_ = 0;
   int collisions_ = 0;
   bool touching_ = false;
-  std::vector<double> t_log_, sep_log_, err_log_;
-  std::vector<std::vector<double>> xs_, ys_, zs_;
+  // the plots' samples, bounded (memory flat with run length)
+  BoundedTrace series_{3};            // t, separation, RMS error
+  std::vector<BoundedTrace> drones_;  // per drone: t x y z
 };
 
 }  // namespace pg::cf

@@ -19,11 +19,7 @@ std::string Name(int i, int n) {
 }  // namespace
 
 HuntTrace::HuntTrace(int hunters)
-    : n_(hunters),
-      x_(hunters + 1),
-      y_(hunters + 1),
-      z_(hunters + 1),
-      err_(hunters) {}
+    : n_(hunters), drones_(hunters + 1, BoundedTrace(5)) {}
 
 std::vector<std::string> HuntTrace::Columns() const {
   std::vector<std::string> c = {"t_s", "hunting", "formed", "min_dist_m"};
@@ -67,14 +63,11 @@ void HuntTrace::Row(const HuntView& world, const HuntMetrics& metrics, double t,
       row.insert(row.end(), 8, NAN);
     }
   }
-  t_.push_back(t);
-  min_dist_.push_back(row[3]);
+  series_.Add({t, row[3]});
   for (int i = 0; i <= n_; ++i) {
     const Vec p = world.Position(i);
-    x_[i].push_back(p.x());
-    y_[i].push_back(p.y());
-    z_[i].push_back(p.z());
-    if (i < n_) err_[i].push_back(metrics.errors()[i]);
+    drones_[i].Add(
+        {t, p.x(), p.y(), p.z(), i < n_ ? metrics.errors()[i] : NAN});
   }
 }
 
@@ -86,16 +79,20 @@ void HuntTrace::SavePlots(
   PlotFigure err{"Vertex error", "t [s]", "[m]", {}};
   PlotFigure3 persp{"Trajectories (3D)", "x [m]", "y [m]", "z [m]", {}};
   const int shown = std::min(n_, 12);
+  auto col = [this](int i, int c) -> const std::vector<double>& {
+    return drones_[i].column(c);
+  };
   for (int i = 0; i < shown; ++i) {
-    top.series.push_back({Name(i, n_), x_[i], y_[i]});
-    side.series.push_back({Name(i, n_), x_[i], z_[i]});
-    persp.series.push_back({Name(i, n_), x_[i], y_[i], z_[i]});
-    err.series.push_back({Name(i, n_), t_, err_[i]});
+    top.series.push_back({Name(i, n_), col(i, 1), col(i, 2)});
+    side.series.push_back({Name(i, n_), col(i, 1), col(i, 3)});
+    persp.series.push_back({Name(i, n_), col(i, 1), col(i, 2), col(i, 3)});
+    err.series.push_back({Name(i, n_), col(i, 0), col(i, 4)});
   }
-  top.series.push_back({"target", x_[n_], y_[n_], "lines", 2, "black"});
-  side.series.push_back({"target", x_[n_], z_[n_], "lines", 2, "black"});
+  top.series.push_back({"target", col(n_, 1), col(n_, 2), "lines", 2, "black"});
+  side.series.push_back(
+      {"target", col(n_, 1), col(n_, 3), "lines", 2, "black"});
   persp.series.push_back(
-      {"target", x_[n_], y_[n_], z_[n_], "lines", 2, "black"});
+      {"target", col(n_, 1), col(n_, 2), col(n_, 3), "lines", 2, "black"});
   // final vertices as points
   const std::vector<Vec> v = world.planner().Vertices(world.Position(n_));
   PlotSeries vx{"vertices", {}, {}, "points"}, vz{"vertices", {}, {}, "points"};
@@ -119,7 +116,7 @@ void HuntTrace::SavePlots(
                    {"Minimum pairwise distance",
                     "t [s]",
                     "[m]",
-                    {{"min distance", t_, min_dist_}}}},
+                    {{"min distance", series_.column(0), series_.column(1)}}}},
                   path_of("plots/error_distance.png"));
 }
 

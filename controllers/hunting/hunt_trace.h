@@ -1,7 +1,8 @@
 // The trajectory of a hunt (HuntView): one CSV row per sample (every
 // drone, references, assigned vertices, vertex errors; units in the column
-// names), kept also for the plots: top x-y and side x-z views like seed
-// figures 16/19/21, a 3D view, vertex errors and minimum distance.
+// names), kept also for the plots (bounded: a BoundedTrace each, so memory
+// is flat with run length): top x-y and side x-z views like seed figures
+// 16/19/21, a 3D view, vertex errors and minimum distance.
 #ifndef CONTROLLERS_HUNTING_HUNT_TRACE_H_
 #define CONTROLLERS_HUNTING_HUNT_TRACE_H_
 
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "controllers/hunting/hunt_metrics.h"
+#include "src/io/trace.h"
 
 namespace pg::hunt {
 
@@ -32,8 +34,8 @@ class HuntTrace {
 
  private:
   int n_;
-  std::vector<double> t_, min_dist_;
-  std::vector<std::vector<double>> x_, y_, z_, err_;  // per drone (target last)
+  BoundedTrace series_{2};            // t, min distance
+  std::vector<BoundedTrace> drones_;  // per drone (target last): t x y z err
 };
 
 }  // namespace pg::hunt

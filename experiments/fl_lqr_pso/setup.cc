@@ -100,6 +100,16 @@ ParamBinding<Setup> SetupParams() {
 namespace pg::fl_lqr_pso {
 
 void ValidateSetup(const ParamSet& params) {
+  // every flight is kept whole for its metrics, plots and comparison (about
+  // 0.7 MB per simulated second over all flights, bench_memory): the length
+  // is bounded so that memory is too
+  constexpr double kMaxFlight = 600.0;  // s: about 450 MB
+  const double d = params.GetDouble("run.duration_s");
+  if (d > kMaxFlight) {
+    throw pg::Error("parameter 'run.duration_s': " + FormatReadable(d) +
+                    " s; fl_lqr_pso keeps each flight whole, at most " +
+                    FormatReadable(kMaxFlight) + " s");
+  }
   const Setup s = SetupParams().Read(params);
   for (double e : s.epsilon_sweep) {
     if (!(e > 0) || !(e <= 10)) {

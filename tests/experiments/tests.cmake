@@ -47,6 +47,7 @@ set(pg_param_cases
   "hunt|avoid.c1=5|'avoid.c1' is now 'avoid.c1_1_s2'"
   "hunt|log.decimation=2|unknown parameter 'log.decimation'"
   "cf_sysid|run.duration_s=4000|parameter 'run.duration_s': 4000 s"
+  "fl_lqr_pso|run.duration_s=1000|parameter 'run.duration_s': 1000 s"
   "pingpong|launcher.speed=5|'launcher.speed' is now 'launcher.speed_m_s'"
   "pingpong|aero.drag_coefficient=0.5|'aero.drag_coefficient' is now 'ball.drag_coefficient'"
   "pingpong|sim.timestep=0.0005|'sim.timestep' is now 'sim.timestep_s'"
