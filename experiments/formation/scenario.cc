@@ -194,8 +194,7 @@ formation::Formation TargetFormation(const Config& c) {
 
 void Validate(const ParamSet& p) {
   const Config c = ConfigBinding().Read(p);
-  formation::FormationSchedule s = c.schedule;
-  s.law_s = 0;
+  const formation::FormationSchedule& s = c.schedule;
   const double law_s = p.GetDouble("run.duration_s") - s.Overhead();
   if (law_s < 1.0) {
     throw Error(
@@ -368,7 +367,6 @@ std::shared_ptr<formation::AgentLaw> Flight::MakeContainmentLaw(
 Flight::Flight(const Config& cfg, double duration_s, std::uint64_t seed,
                bool visuals)
     : cfg_(cfg) {
-  cfg_.schedule.law_s = 0;
   cfg_.schedule.law_s = duration_s - cfg_.schedule.Overhead();
   std::vector<std::array<double, 3>> starts;
   const std::shared_ptr<formation::AgentLaw> law =
