@@ -14,6 +14,8 @@ PACKAGES=(
   gnuplot-nox ffmpeg
   clang libclang-rt-dev
   openmpi-bin libopenmpi-dev chromium
+  libmujoco-samples libsdpa-dev libdsdp-dev
+  python3-dev pybind11-dev python3-numpy python3-pytest
 )
 
 missing=()
