@@ -11,7 +11,7 @@
 #   pg_opt     PSO, genetic algorithm, parallel rollouts        Eigen, threads
 #   pg_fit     residuals, estimation, noise                     pg_sim, Ceres
 #   pg_run     the run loop: time, Ctrl-C, logs, video          pg_sim, pg_io, pg_render
-#   pg_sweep   sweep specs, plans, local/Slurm engine, summary  pg_io
+#   pg_sweep   sweep specs, plans, local/Slurm engine, optimiser  pg_io, pg_opt
 #              (pg_sweep_mpi: the MPI backend, when OpenMPI is found)
 function(pg_module module)
   set(PG_CORE_SOURCES "")
@@ -37,7 +37,7 @@ pg_module(linsys Eigen3::Eigen)
 pg_module(opt Eigen3::Eigen Threads::Threads)
 pg_module(fit pg_sim Ceres::ceres Eigen3::Eigen)
 pg_module(run pg_sim pg_io pg_render)
-pg_module(sweep pg_io)
+pg_module(sweep pg_io pg_opt)
 find_package(MPI COMPONENTS C QUIET)
 if(MPI_C_FOUND)
   add_library(pg_sweep_mpi STATIC sweep/mpi_backend.cc)

@@ -1,7 +1,7 @@
-// The hunt's studies beyond its one run, each a family of full runs on the
-// plant without video: the comparison grid (design x target motion x
-// avoidance x downwash x start) and the planner's parameter sweeps
-// (controllers/hunting/sweep_plot.h).
+// The hunt's figure studies beyond its one run: the seed's figures that
+// overlay several variants' traces in one plot (controllers/hunting/
+// sweep_plot.h), each variant a full run on the plant without video. Grids
+// of scalar results are sweep specs (experiments/hunt/sweeps/).
 #ifndef PG_EXPERIMENTS_HUNT_HUNT_STUDIES_H_
 #define PG_EXPERIMENTS_HUNT_HUNT_STUDIES_H_
 
@@ -14,18 +14,6 @@
 #include "experiments/hunt/hunt_world.h"
 
 namespace pg::hunt_exp {
-
-// One row of the comparison grid.
-struct ComparisonRow {
-  HuntSetup setup;
-  hunt::HuntSummary summary;
-};
-
-// The grid {ring, cluster} x {design 1, 2, simultaneous} x {static,
-// circle} x avoidance x downwash around `base`.
-std::vector<ComparisonRow> RunComparison(const HuntSetup& base);
-// Markdown table of the grid.
-std::string ComparisonMarkdown(const std::vector<ComparisonRow>& rows);
 
 // Flies every variant of `base` (hunt::AlphaSweep, ...), writes
 // plots/<name>_error.png and plots/<name>_3d.png through `path_of`

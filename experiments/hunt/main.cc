@@ -6,7 +6,7 @@
 // through the seed's spline, Olfati-Saber avoidance, and the seed's LQR
 // tracker (send_setpoint) or the firmware's position loop. Every drone runs
 // its firmware on the lean plant. Writes the trajectories, metrics, plots,
-// an MP4, and with compare.enabled a comparison grid.
+// an MP4; the comparison grid is a sweep spec (sweeps/comparison.toml).
 #include "controllers/crazyflie/crazyflie_mjcf.h"
 #include "controllers/hunting/hunt_decor.h"
 #include "controllers/hunting/hunt_trace.h"
@@ -22,14 +22,13 @@ using namespace hunt_exp;
 
 // the studies beside the one run (hunt_studies.h), each without video
 struct Studies {
-  bool compare = false, alphas = false, design1 = false;
+  bool alphas = false, design1 = false;
 };
 
 ParamBinding<Studies> StudyParams() {
   ParamBinding<Studies> b;
-  b.Bind("compare.enabled", &Studies::compare,
-         "also run the grid design x target motion x avoidance x downwash "
-         "and write comparison.md");
+  b.Renamed("compare.enabled",
+            "a sweep: sweep experiments/hunt/sweeps/comparison.toml");
   b.Bind("sweep.alphas", &Studies::alphas,
          "also fly design 2 with small, default and large alphas and plot "
          "their vertex errors and paths");
@@ -104,11 +103,6 @@ void PutMetrics(RunContext& ctx, const HuntRun& run, const RunResult& result) {
 void RunStudies(RunContext& ctx, const HuntSetup& setup) {
   const Studies st = StudyParams().Read(ctx.params);
   const auto path_of = [&](const std::string& f) { return ctx.folder.Path(f); };
-  if (st.compare) {
-    const std::vector<ComparisonRow> rows = RunComparison(setup);
-    ctx.folder.WriteText("comparison.md", ComparisonMarkdown(rows));
-    ctx.metrics["comparison_runs"] = rows.size();
-  }
   if (st.alphas) {
     ctx.metrics["alpha_sweep"] =
         RunSweep("alpha_sweep", "Design 2: effect of the look-ahead gains",

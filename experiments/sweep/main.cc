@@ -1,6 +1,7 @@
 // sweep: runs one experiment over the points of a TOML spec (src/sweep/
 // spec.h) into a sweep folder of ordinary run folders, with summary.csv,
-// summary.json, axis plots and index.html.
+// summary.json, axis plots and index.html; a spec with [optimise] runs a
+// PSO or GA whose candidates are the sweep's points (src/sweep/optimise.h).
 //
 //   sweep SPEC.toml [--out DIR] [-j N] [--backend local|mpi|slurm]
 //   mpirun -n K sweep SPEC.toml --out DIR       (the MPI backend)
@@ -23,6 +24,7 @@
 #include "src/io/interrupt.h"
 #include "src/sim/error.h"
 #include "src/sweep/engine.h"
+#include "src/sweep/optimise.h"
 #include "src/sweep/slurm.h"
 #include "src/sweep/sweep_folder.h"
 #ifdef PG_SWEEP_HAVE_MPI
@@ -102,6 +104,38 @@ int Jobs(const Options& o) {
                           std::max(1u, std::thread::hardware_concurrency()));
 }
 
+DriveOptions DriveOf(const Options& o) {
+  return DriveOptions{o.out, o.quiet, !o.no_plots};
+}
+
+// A whole sweep (or a Slurm slice) through `run`: the folder, progress and,
+// for a whole sweep, the report.
+int DriveSweep(const Options& o, const Plan& plan, const RunBatch& run) {
+  if (plan.spec.optimise.enabled)
+    return DriveOptimisation(plan, DriveOf(o), run);
+  const auto indices = SliceIndices(plan, o.slice);
+  SweepFolder folder(o.out, plan, !o.slice.empty());
+  int already = 0;
+  for (const int i : indices) {
+    RunRecord rec;
+    already +=
+        ReadFinished((fs::path(o.out) / plan.runs[i].folder).string(), &rec);
+  }
+  SweepProgress progress(static_cast<int>(indices.size()), already, o.quiet);
+  const bool ok =
+      run(plan, indices, [&](const PlannedRun& r, const RunRecord& rec) {
+        progress.Done(r, rec);
+      });
+  progress.Finish();
+  if (!ok) {
+    std::cerr << "sweep: interrupted; run the same command to resume\n";
+    return 130;
+  }
+  if (o.slice.empty()) WriteSweepReport(plan, o.out, !o.no_plots);
+  if (!o.quiet) std::cerr << "sweep: done: " << o.out << "\n";
+  return 0;
+}
+
 int RunMpi(int argc, char** argv, const Options& o) {
 #ifdef PG_SWEEP_HAVE_MPI
   MpiSweep s;
@@ -112,8 +146,9 @@ int RunMpi(int argc, char** argv, const Options& o) {
   };
   s.dir = o.out;
   s.local_workers = Jobs(o);
-  s.quiet = o.quiet;
-  s.plots = !o.no_plots;
+  s.drive = [&](const Plan& plan, const RunBatch& run) {
+    return DriveSweep(o, plan, run);
+  };
   return RunMpiSweep(&argc, &argv, s);
 #else
   (void)argc;
@@ -126,33 +161,23 @@ int RunMpi(int argc, char** argv, const Options& o) {
 }
 
 int RunHere(const Options& o, const Plan& plan) {
-  const auto indices = SliceIndices(plan, o.slice);
   if (o.list) {
-    for (const int i : indices) {
+    if (plan.spec.optimise.enabled) {
+      const OptimiseSpec& opt = plan.spec.optimise;
+      std::cout << "optimise: " << opt.method << ", population "
+                << opt.population << ", iterations " << opt.iterations
+                << ": at most "
+                << (opt.iterations + 1) * opt.population *
+                       static_cast<long>(plan.spec.seeds.size())
+                << " runs, chosen as the search goes\n";
+      return 0;
+    }
+    for (const int i : SliceIndices(plan, o.slice)) {
       std::cout << i << " " << plan.runs[i].folder << "\n";
     }
     return 0;
   }
-  SweepFolder folder(o.out, plan, !o.slice.empty());
-  int already = 0;
-  for (const int i : indices) {
-    RunRecord rec;
-    already +=
-        ReadFinished((fs::path(o.out) / plan.runs[i].folder).string(), &rec);
-  }
-  SweepProgress progress(static_cast<int>(indices.size()), already, o.quiet);
-  const bool ok = RunLocal(plan, indices, o.out, Jobs(o),
-                           [&](const PlannedRun& r, const RunRecord& rec) {
-                             progress.Done(r, rec);
-                           });
-  progress.Finish();
-  if (!ok) {
-    std::cerr << "sweep: interrupted; run the same command to resume\n";
-    return 130;
-  }
-  if (o.slice.empty()) WriteSweepReport(plan, o.out, !o.no_plots);
-  if (!o.quiet) std::cerr << "sweep: done: " << o.out << "\n";
-  return 0;
+  return DriveSweep(o, plan, LocalBatch(o.out, Jobs(o)));
 }
 
 int Main(int argc, char** argv) {
@@ -205,6 +230,12 @@ int Main(int argc, char** argv) {
     return RunMpi(argc, argv, o);
   }
   const Plan plan = Prepare(o);
+  if (plan.spec.optimise.enabled &&
+      (o.backend == "slurm" || !o.slice.empty())) {
+    throw pg::Error("sweep spec '" + o.spec +
+                    "': an [optimise] search chooses its runs as it goes: run "
+                    "it with the local or mpi backend, not as Slurm slices");
+  }
   if (o.backend == "slurm") {
     if (o.slurm_tasks < 1)
       throw pg::Error("--backend slurm needs --slurm-tasks K");

@@ -104,13 +104,23 @@ void CheckGaOptions(const GaOptions& o) {
 
 OptResult MinimiseGa(const Objective& cost, const Bounds& bounds,
                      const GaOptions& o) {
+  CheckGaOptions(o);
+  ThreadPool pool(o.workers);
+  return MinimiseGa(
+      [&](const std::vector<Eigen::VectorXd>& xs, std::uint64_t g) {
+        return EvaluateAll(pool, cost, xs, o.seed, g);
+      },
+      bounds, o);
+}
+
+OptResult MinimiseGa(const BatchObjective& batch, const Bounds& bounds,
+                     const GaOptions& o) {
   CheckBounds(bounds, "GA");
   CheckGaOptions(o);
   for (const Eigen::VectorXd& x : o.initial) {
     Require(x.size() == bounds.dim(), "an initial member has the wrong size");
   }
   SearchRng rng(o.seed);
-  ThreadPool pool(o.workers);
   std::vector<Eigen::VectorXd> pop(o.population, Eigen::VectorXd(bounds.dim()));
   for (Eigen::VectorXd& x : pop) {
     for (int j = 0; j < x.size(); ++j) {
@@ -120,7 +130,7 @@ OptResult MinimiseGa(const Objective& cost, const Bounds& bounds,
   for (std::size_t i = 0; i < o.initial.size(); ++i) {
     pop[i] = o.initial[i].cwiseMax(bounds.lower).cwiseMin(bounds.upper);
   }
-  std::vector<double> f = EvaluateAll(pool, cost, pop, o.seed, 0);
+  std::vector<double> f = Finite(batch(pop, 0), pop.size());
   OptResult r;
   r.evaluations = o.population;
   std::vector<int> rank = Ranking(f);
@@ -138,8 +148,8 @@ OptResult MinimiseGa(const Objective& cost, const Bounds& bounds,
     for (int e = 0; e < o.elite; ++e) next.push_back(pop[rank[e]]);
     const std::vector<Eigen::VectorXd> children =
         Children(pop, f, o.population - o.elite, bounds, o, sigma, rng);
-    const std::vector<double> fc = EvaluateAll(pool, cost, children, o.seed,
-                                               static_cast<std::uint64_t>(g));
+    const std::vector<double> fc =
+        Finite(batch(children, static_cast<std::uint64_t>(g)), children.size());
     std::vector<double> fn;
     for (int e = 0; e < o.elite; ++e) fn.push_back(f[rank[e]]);
     fn.insert(fn.end(), fc.begin(), fc.end());

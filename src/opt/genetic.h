@@ -44,6 +44,10 @@ void CheckGaOptions(const GaOptions& o);
 // initial population, entry g the best after generation g.
 OptResult MinimiseGa(const Objective& cost, const Bounds& bounds,
                      const GaOptions& options);
+// The same search, each generation's children evaluated by `batch`
+// (options.workers unused).
+OptResult MinimiseGa(const BatchObjective& batch, const Bounds& bounds,
+                     const GaOptions& options);
 
 }  // namespace pg::opt
 

@@ -80,6 +80,18 @@ double MeanFinite(const std::vector<double>& f) {
   return n > 0 ? sum / n : std::numeric_limits<double>::infinity();
 }
 
+std::vector<double> Finite(std::vector<double> f, std::size_t expected) {
+  if (f.size() != expected) {
+    throw pg::Error("optimiser: the batch evaluator returned " +
+                    std::to_string(f.size()) + " costs for " +
+                    std::to_string(expected) + " candidates");
+  }
+  for (double& v : f) {
+    if (std::isnan(v)) v = std::numeric_limits<double>::infinity();
+  }
+  return f;
+}
+
 std::vector<double> EvaluateAll(ThreadPool& pool, const Objective& cost,
                                 const std::vector<Eigen::VectorXd>& xs,
                                 std::uint64_t seed, std::uint64_t iteration) {

@@ -59,6 +59,10 @@ class SearchRng {
   std::uint64_t s_[4];
 };
 
+// `f` with NaN replaced by +infinity; throws pg::Error unless it holds
+// `expected` costs (a batch evaluator's answer).
+std::vector<double> Finite(std::vector<double> f, std::size_t expected);
+
 // Mean of the finite entries (+infinity if none is finite).
 double MeanFinite(const std::vector<double>& f);
 
@@ -68,6 +72,13 @@ class ThreadPool;
 std::vector<double> EvaluateAll(ThreadPool& pool, const Objective& cost,
                                 const std::vector<Eigen::VectorXd>& xs,
                                 std::uint64_t seed, std::uint64_t iteration);
+
+// The seam through which an optimiser evaluates one iteration's candidates
+// at once: costs in slot order (NaN counts as +infinity). The Objective
+// overloads of the optimisers evaluate on their own thread pool; the sweep
+// engine passes a batch to local processes or MPI ranks.
+using BatchObjective = std::function<std::vector<double>(
+    const std::vector<Eigen::VectorXd>& xs, std::uint64_t iteration)>;
 
 }  // namespace pg::opt
 

@@ -92,12 +92,22 @@ void Move(Swarm& s, const Bounds& b, const Eigen::VectorXd& v_max, double w,
 
 OptResult MinimisePso(const Objective& cost, const Bounds& bounds,
                       const PsoOptions& o) {
+  CheckPsoOptions(o);
+  ThreadPool pool(o.workers);
+  return MinimisePso(
+      [&](const std::vector<Eigen::VectorXd>& xs, std::uint64_t n) {
+        return EvaluateAll(pool, cost, xs, o.seed, n);
+      },
+      bounds, o);
+}
+
+OptResult MinimisePso(const BatchObjective& batch, const Bounds& bounds,
+                      const PsoOptions& o) {
   CheckBounds(bounds, "PSO");
   CheckPsoOptions(o);
   const Eigen::VectorXd v_max =
       o.v_max_fraction * (bounds.upper - bounds.lower);
   SearchRng rng(o.seed);
-  ThreadPool pool(o.workers);
   Swarm s = InitialSwarm(bounds, v_max, o.particles, rng);
   OptResult r;
   // iteration 0 evaluates the initial swarm, n = 1..T_max the updates
@@ -108,7 +118,7 @@ OptResult MinimisePso(const Objective& cost, const Bounds& bounds,
            o.w_start - (o.w_start - o.w_end) * n / o.iterations, o, rng);
     }
     const std::vector<double> f =
-        EvaluateAll(pool, cost, s.x, o.seed, static_cast<std::uint64_t>(n));
+        Finite(batch(s.x, static_cast<std::uint64_t>(n)), s.x.size());
     s.Absorb(f);  // Steps 2, 3
     r.evaluations += o.particles;
     r.best_per_iteration.push_back(s.gbest_f);

@@ -34,6 +34,10 @@ void CheckPsoOptions(const PsoOptions& o);
 // initial swarm, entry n the best after update n (length iterations + 1).
 OptResult MinimisePso(const Objective& cost, const Bounds& bounds,
                       const PsoOptions& options);
+// The same search, each iteration's swarm evaluated by `batch`
+// (options.workers unused).
+OptResult MinimisePso(const BatchObjective& batch, const Bounds& bounds,
+                      const PsoOptions& options);
 
 }  // namespace pg::opt
 

@@ -161,4 +161,11 @@ void SweepProgress::Finish() {
   if (!quiet_ && tty_) std::fprintf(stderr, "\n");
 }
 
+RunBatch LocalBatch(const std::string& sweep_dir, int workers) {
+  return [sweep_dir, workers](const Plan& plan, const std::vector<int>& indices,
+                              const OnPointDone& done) {
+    return RunLocal(plan, indices, sweep_dir, workers, done);
+  };
+}
+
 }  // namespace pg::sweep

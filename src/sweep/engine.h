@@ -43,6 +43,14 @@ bool RunLocal(const Plan& plan, const std::vector<int>& indices,
               const std::string& sweep_dir, int workers,
               const OnPointDone& done);
 
+// Runs the given plan indices (distinct folders) somewhere: local processes
+// or MPI ranks. Returns false if interrupted. The seam between what a sweep
+// runs (a plan's points, an optimiser's candidates) and where.
+using RunBatch = std::function<bool(const Plan&, const std::vector<int>&,
+                                    const OnPointDone&)>;
+// RunLocal on `workers` processes as a RunBatch.
+RunBatch LocalBatch(const std::string& sweep_dir, int workers);
+
 // Terminal progress of a sweep: done / total, failures, ETA (a line per
 // point when stderr is not a terminal, one rewritten line when it is).
 class SweepProgress {

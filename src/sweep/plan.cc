@@ -162,13 +162,16 @@ Plan MakePlan(const Spec& spec, const std::string& binary,
   for (const auto& e : errors) {
     if (!e.empty()) throw Error(e);  // the first in spec order
   }
-  Plan plan{spec, binary, {}};
-  const std::string base = spec.experiment + "\n" + configs[0] + "\n";
-  for (const auto& p : ExpandPoints(spec)) {
-    plan.runs.push_back(
-        {p, "runs/" + ShortHash(base + PointText(p)), RunArgs(spec, p)});
-  }
+  Plan plan{spec, binary, {}, spec.experiment + "\n" + configs[0] + "\n"};
+  if (spec.optimise.enabled) return plan;
+  for (const auto& p : ExpandPoints(spec))
+    plan.runs.push_back(MakeRun(plan, p));
   return plan;
+}
+
+PlannedRun MakeRun(const Plan& plan, const Point& p) {
+  return {p, "runs/" + ShortHash(plan.base + PointText(p)),
+          RunArgs(plan.spec, p)};
 }
 
 nlohmann::json PlanToJson(const Plan& plan) {
@@ -184,12 +187,16 @@ nlohmann::json PlanToJson(const Plan& plan) {
   }
   nlohmann::json axes = nlohmann::json::array();
   for (const auto& a : plan.spec.axes) axes.push_back(a.key);
-  return {{"experiment", plan.spec.experiment}, {"axes", axes}, {"runs", runs}};
+  nlohmann::json j = {
+      {"experiment", plan.spec.experiment}, {"axes", axes}, {"runs", runs}};
+  // an optimisation's runs come later: its folder is known by its base
+  if (plan.spec.optimise.enabled) j["base"] = ShortHash(plan.base);
+  return j;
 }
 
 Plan PlanFromJson(const Spec& spec, const std::string& binary,
                   const nlohmann::json& j) {
-  Plan plan{spec, binary, {}};
+  Plan plan{spec, binary, {}, {}};
   try {
     for (const auto& r : j.at("runs")) {
       PlannedRun run;

@@ -28,6 +28,9 @@ struct Plan {
   Spec spec;
   std::string binary;  // the experiment's executable
   std::vector<PlannedRun> runs;
+  // what every run folder's name hashes besides its own values and seed:
+  // the experiment and its resolved configuration of the fixed parameters
+  std::string base;
 };
 
 // The experiment's binary in `bin_dir`; throws pg::Error naming the spec's
@@ -35,11 +38,16 @@ struct Plan {
 std::string ExperimentBinary(const Spec& spec, const std::string& bin_dir,
                              const std::vector<std::string>& known);
 
-// Checks and names every point (progress(done, total) after each check).
+// Checks and names every point (progress(done, total) after each check);
+// an optimising spec's plan has no runs (its candidates come later).
 // Throws pg::Error naming the spec, the value and the experiment's own
 // message for the first value the experiment refuses.
 Plan MakePlan(const Spec& spec, const std::string& binary,
               const std::function<void(int, int)>& progress = {});
+
+// The run of point `p` under the plan's spec and base (an optimiser's
+// candidate is such a point, made after the plan was checked).
+PlannedRun MakeRun(const Plan& plan, const Point& p);
 
 // The plan's distinct runs: the index of the first point of each run
 // folder, in plan order (points that resolve alike share one folder).

@@ -148,6 +148,44 @@ void ReadSampling(const toml::table& t, const Reader& r, Spec* s) {
   if (seed) s->sampling_seed = static_cast<std::uint64_t>(*seed);
 }
 
+void ReadOptimise(const toml::table& t, const Reader& r, Spec* s) {
+  r.OnlyKeys(t, "optimise.",
+             {"method", "metric", "goal", "population", "iterations", "seed"});
+  OptimiseSpec& o = s->optimise;
+  o.enabled = true;
+  o.method = t["method"].value_or(std::string("pso"));
+  if (o.method != "pso" && o.method != "ga") {
+    r.Fail("optimise.method", "'" + o.method + "' is not pso or ga");
+  }
+  o.metric = t["metric"].value_or(std::string());
+  if (o.metric.empty()) r.Fail("optimise.metric", "missing (a metric name)");
+  const std::string goal = t["goal"].value_or(std::string("minimise"));
+  if (goal != "minimise" && goal != "maximise") {
+    r.Fail("optimise.goal", "'" + goal + "' is not minimise or maximise");
+  }
+  o.maximise = goal == "maximise";
+  auto count = [&](const char* key, int lo, int hi, int fallback) {
+    if (!t.contains(key)) return fallback;
+    const auto v = t[key].value_exact<std::int64_t>();
+    if (!v || *v < lo || *v > hi) {
+      r.Fail(std::string("optimise.") + key, "must be an integer " +
+                                                 std::to_string(lo) + ".." +
+                                                 std::to_string(hi));
+    }
+    return static_cast<int>(*v);
+  };
+  o.population = count("population", 2, 100000, o.population);
+  o.iterations = count("iterations", 1, 100000, o.iterations);
+  o.seed = static_cast<std::uint64_t>(count("seed", 0, 2147483647, 1));
+  if (s->axes.empty()) r.Fail("optimise", "needs at least one [[axis]]");
+  for (const auto& a : s->axes) {
+    if (!a.continuous) {
+      r.Fail(a.key,
+             "an optimised axis must be a uniform = {min, max} interval");
+    }
+  }
+}
+
 void ReadSeeds(const toml::table& root, const Reader& r, Spec* s) {
   if (root.contains("seeds") && root.contains("replicates")) {
     r.Fail("seeds", "give seeds or replicates, not both");
@@ -186,7 +224,7 @@ Spec LoadSpec(const std::string& path) {
   const Reader r{path};
   r.OnlyKeys(root, "",
              {"experiment", "seeds", "replicates", "video", "run_time_limit_s",
-              "fixed", "axis", "sampling", "plot_metrics"});
+              "fixed", "axis", "sampling", "optimise", "plot_metrics"});
   Spec s;
   s.path = path;
   const auto exp = root["experiment"].value<std::string>();
@@ -221,11 +259,19 @@ Spec LoadSpec(const std::string& path) {
     }
     if (a.key == "run.seed") r.Fail(a.key, "seeds are swept by seeds = [...]");
   }
+  if (root.contains("sampling") && root.contains("optimise")) {
+    r.Fail("optimise", "give [sampling] or [optimise], not both");
+  }
   if (const auto* sampling = root["sampling"].as_table()) {
     ReadSampling(*sampling, r, &s);
   }
+  if (const auto* optimise = root["optimise"].as_table()) {
+    ReadOptimise(*optimise, r, &s);
+  } else if (root.contains("optimise")) {
+    r.Fail("optimise", "must be a table ([optimise])");
+  }
   for (const auto& a : s.axes) {
-    if (a.continuous && s.sampling == Sampling::kGrid) {
+    if (a.continuous && s.sampling == Sampling::kGrid && !s.optimise.enabled) {
       r.Fail(a.key, "a uniform interval needs sampling.method random or lhs");
     }
   }

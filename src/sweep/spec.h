@@ -23,6 +23,19 @@
 //
 // An axis `uniform = { min = a, max = b }` is a continuous interval; it is
 // allowed with random and lhs sampling only.
+//
+// Instead of [sampling], an [optimise] table turns the sweep into a search:
+// the axes (all uniform intervals) are the decision variables, and each
+// iteration's candidates run as the sweep's points, on the same backends.
+//   [optimise]
+//   method = "pso"                   # pso | ga
+//   metric = "flights.x.ise"         # a scalar of metrics.json (dotted)
+//   goal = "minimise"                # minimise | maximise
+//   population = 12                  # particles (pso) or members (ga)
+//   iterations = 10                  # updates (pso) or generations (ga)
+//   seed = 1                         # the search's own random numbers
+// A candidate's cost is its metric averaged over the replicate seeds; a
+// run that does not complete costs +infinity.
 #ifndef PG_SWEEP_SPEC_H_
 #define PG_SWEEP_SPEC_H_
 
@@ -43,6 +56,16 @@ struct Axis {
 
 enum class Sampling { kGrid, kRandom, kLatinHypercube };
 
+struct OptimiseSpec {
+  bool enabled = false;
+  std::string method = "pso";  // pso | ga
+  std::string metric;          // dotted name in metrics.json
+  bool maximise = false;
+  int population = 12;
+  int iterations = 10;
+  std::uint64_t seed = 1;
+};
+
 struct Spec {
   std::string path;        // the spec file, for messages
   std::string experiment;  // binary name in the same folder as `sweep`
@@ -55,6 +78,7 @@ struct Spec {
   bool video = false;
   double run_time_limit_s = 3600.0;
   std::vector<std::string> plot_metrics;  // empty: every scalar metric
+  OptimiseSpec optimise;
 };
 
 // Reads and checks `path`; throws pg::Error naming the file and the key

@@ -156,19 +156,6 @@ TEST(HuntVideoTest, DrawsVerticesAndTheEdgesOnceFormed) {
   mjv_freeScene(&scene);
 }
 
-TEST(HuntReportTest, ComparisonTableHasOneLinePerRow) {
-  std::vector<ComparisonRow> rows(3);
-  rows[1].setup.design = 2;
-  rows[2].setup.improvement = true;
-  rows[2].summary.encircle_time_s = 7.5;
-  const std::string md = ComparisonMarkdown(rows);
-  int lines = 0;
-  for (char c : md) lines += c == '\n';
-  EXPECT_EQ(lines, 4 + 2 + 3);
-  EXPECT_NE(md.find("| simultaneous |"), std::string::npos);
-  EXPECT_NE(md.find("| 7.50 |"), std::string::npos);
-}
-
 // Seed figure 19 on the plant: a longer pure-pursuit look-ahead cuts the
 // arcs' corners, so the hunters fly shorter paths; every variant still
 // encircles. The sweep writes its two plots.

@@ -85,6 +85,25 @@ TEST(GeneticTest, BitIdenticalWhateverTheWorkers) {
   }
 }
 
+TEST(GeneticTest, BatchSeamGivesTheSameSearch) {
+  // As for the PSO: the batch overload is the same search, bit for bit.
+  GaOptions o;
+  o.population = 12;
+  o.generations = 8;
+  o.seed = 9;
+  const OptResult single = MinimiseGa(testing::NoisySphere, Box(3, -2, 2), o);
+  const OptResult batched = MinimiseGa(
+      [&](const std::vector<Eigen::VectorXd>& xs, std::uint64_t g) {
+        std::vector<double> f;
+        for (std::size_t i = 0; i < xs.size(); ++i) {
+          f.push_back(testing::NoisySphere(xs[i], CandidateStream(9, g, i)));
+        }
+        return f;
+      },
+      Box(3, -2, 2), o);
+  testing::ExpectBitIdentical(batched, single);
+}
+
 TEST(GeneticTest, CountsEvaluationsAndKeepsElites) {
   GaOptions o = PayloadSettings();
   o.generations = 10;

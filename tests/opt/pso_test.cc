@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "src/sim/error.h"
+#include "tests/error_of.h"
 #include "tests/opt/test_functions.h"
 
 namespace pg::opt {
@@ -88,6 +89,42 @@ TEST(PsoTest, BitIdenticalWhateverTheWorkers) {
     for (std::size_t k = 1; k < runs.size(); ++k)
       testing::ExpectBitIdentical(runs[k], runs[0]);
   }
+}
+
+TEST(PsoTest, BatchSeamGivesTheSameSearch) {
+  // The batch overload (how the sweep engine evaluates candidates) must be
+  // the same search: same candidates in the same order, so the same result
+  // bit for bit, and every batch is one whole iteration of the swarm.
+  PsoOptions o;
+  o.particles = 9;
+  o.iterations = 12;
+  o.seed = 5;
+  const OptResult single = MinimisePso(testing::NoisySphere, Box(3, -2, 2), o);
+  std::vector<std::uint64_t> iterations;
+  const OptResult batched = MinimisePso(
+      [&](const std::vector<Eigen::VectorXd>& xs, std::uint64_t n) {
+        EXPECT_EQ(xs.size(), 9u);
+        iterations.push_back(n);
+        std::vector<double> f;
+        for (std::size_t i = 0; i < xs.size(); ++i) {
+          f.push_back(testing::NoisySphere(xs[i], CandidateStream(5, n, i)));
+        }
+        return f;
+      },
+      Box(3, -2, 2), o);
+  testing::ExpectBitIdentical(batched, single);
+  ASSERT_EQ(iterations.size(), 13u);
+  for (std::size_t n = 0; n < iterations.size(); ++n) {
+    EXPECT_EQ(iterations[n], n);
+  }
+  EXPECT_NE(test::ErrorOf([&] {
+              MinimisePso(
+                  [](const std::vector<Eigen::VectorXd>&, std::uint64_t) {
+                    return std::vector<double>{1.0};
+                  },
+                  Box(3, -2, 2), o);
+            }).find("returned 1 costs for 9 candidates"),
+            std::string::npos);
 }
 
 TEST(PsoTest, SeedsChangeTheSearchAndStreamsAreDistinct) {

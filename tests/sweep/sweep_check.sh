@@ -5,9 +5,12 @@
 # summary.csv; failing runs are recorded and the sweep goes on; bad specs
 # exit 2 before anything is written; two sweeps never share a folder.
 #
-#   sweep_check.sh <bin dir> <work folder> <spec>
+# An [optimise] spec (PSO over the launch elevation) finds the closed-form
+# maximum range, and gives the same search locally and under MPI.
+#
+#   sweep_check.sh <bin dir> <work folder> <spec> <optimise spec>
 set -uo pipefail
-bin=$(cd "$1" && pwd); work=$2; spec=$(realpath "$3")
+bin=$(cd "$1" && pwd); work=$2; spec=$(realpath "$3"); ospec=$(realpath "$4")
 sweep=$bin/sweep
 fails=0
 check() {  # check <description> <command...>
@@ -105,6 +108,43 @@ done
 "$sweep" collect S
 check "slices + collect give the same summary.csv" cmp -s A/summary.csv S/summary.csv
 
+# PSO through the engine. Launch at z0 = 0.95 m, contact when the 20 mm
+# ball's centre reaches the table top + r: drop h = z0 - top - r, with the
+# top read off a run (apex_z_m - apex_above_table_m). Drag-free range from
+# height h: R* = (v/g) sqrt(v^2 + 2 g h) at tan(theta*) = v / sqrt(v^2 +
+# 2 g h). Tolerances: 5 mm on R (contact found at the first penetrating
+# 0.5 ms step: +v_x dt = 1.6 mm; 20 candidates of a 4-particle swarm land
+# within 0.2 mm here), 2.5 deg on theta (5 mm of range is lost ~2 deg from
+# theta* since R'' ~ -2 R*).
+"$sweep" "$ospec" --out O -j 2 --quiet; rc=$?
+check "optimise exits 0" test $rc -eq 0
+check "optimise writes optimise.csv (20 candidates)" test "$(($(wc -l < O/optimise.csv) - 1))" -eq 20
+check "optimise plot" test -s O/plots/optimise.png
+check "optimise summary lists every candidate run" test "$(($(wc -l < O/summary.csv) - 1))" -eq 20
+read -r best_r best_deg < <(sed -n 's/.*"best_metric": \([-0-9.e]*\).*/\1/p; s/.*"launcher.elevation_deg": \([-0-9.e]*\).*/\1/p' O/optimise.json | tr '\n' ' ' | awk '{print $2, $1}')
+first=$(ls -d O/runs/* | head -1)
+top=$(awk -F': ' '/"apex_z_m"/{z=$2} /"apex_above_table_m"/{a=$2} END{gsub(",","",z); gsub(",","",a); print z - a}' "$first/metrics.json")
+read -r r_star deg_star < <(awk -v top="$top" 'BEGIN{v=4.5; g=9.81; h=0.95-top-0.02; s=sqrt(v*v+2*g*h); printf "%.6f %.4f\n", v/g*s, atan2(v,s)*45/atan2(1,1)}')
+echo "optimise: best range $best_r m at $best_deg deg; closed form $r_star m at $deg_star deg"
+check "PSO best range within 5 mm of the closed form" awk -v a="$best_r" -v b="$r_star" 'BEGIN{exit !((a-b)^2 < 0.005^2)}'
+check "PSO best elevation within 2.5 deg of the closed form" awk -v a="$best_deg" -v b="$deg_star" 'BEGIN{exit !((a-b)^2 < 2.5^2)}'
+"$sweep" "$ospec" --out O -j 1 --quiet
+cp O/optimise.csv O.csv
+rm -f O/optimise.csv; "$sweep" "$ospec" --out O -j 1 --quiet
+check "rerun of an optimisation reads its runs (same optimise.csv)" cmp -s O.csv O/optimise.csv
+# killed in its second iteration, then resumed with one worker
+"$sweep" "$ospec" --out O2 -j 1 --quiet & pid=$!
+for _ in $(seq 600); do
+  [ "$(ls O2/runs/*/sweep_point.json 2>/dev/null | wc -l)" -ge 6 ] && break; sleep 0.1
+done
+kill -INT $pid; wait $pid; rc=$?
+check "an interrupted optimisation exits 130" test $rc -eq 130
+check "an interrupted optimisation leaves no result" test ! -e O2/optimise.csv
+"$sweep" "$ospec" --out O2 -j 1 --quiet
+check "resumed with -j 1, the same search" cmp -s O.csv O2/optimise.csv
+"$sweep" "$ospec" --backend slurm --slurm-tasks 2 --out OS 2> OS.err; rc=$?
+check "an optimisation refuses Slurm slices (exit 2)" test $rc -eq 2
+
 # MPI: 3 ranks (rank 0 hands out points, two run them)
 if command -v mpirun > /dev/null && "$sweep" --help | grep -q "local, mpi or slurm"; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -112,6 +152,10 @@ if command -v mpirun > /dev/null && "$sweep" --help | grep -q "local, mpi or slu
   mpirun --oversubscribe -n 3 "$sweep" "$spec" --out M --quiet; rc=$?
   check "mpirun -n 3 exits 0" test $rc -eq 0
   check "mpirun -n 3 gives the same summary.csv" cmp -s A/summary.csv M/summary.csv
+  mpirun --oversubscribe -n 3 "$sweep" "$ospec" --out OM --quiet; rc=$?
+  check "mpirun -n 3 optimisation exits 0" test $rc -eq 0
+  check "mpirun -n 3 gives the same optimisation" cmp -s O.csv OM/optimise.csv
+  check "mpirun -n 3 gives the same optimisation summary" cmp -s O/summary.csv OM/summary.csv
 else
   echo "skip MPI: mpirun or an MPI build not available"
 fi

@@ -87,6 +87,50 @@ TEST(SweepSpecTest, BadSpecsNameTheFileAndKey) {
             std::string::npos);
 }
 
+TEST(SweepSpecTest, ReadsAnOptimisation) {
+  const Spec s = LoadSpec(
+      SpecFile("experiment = \"x\"\nseeds = [1, 2]\n[[axis]]\nkey = \"k\"\n"
+               "uniform = { min = 1, max = 3 }\n[optimise]\nmethod = \"ga\"\n"
+               "metric = \"a.b\"\ngoal = \"maximise\"\npopulation = 6\n"
+               "iterations = 4\nseed = 8\n"));
+  EXPECT_TRUE(s.optimise.enabled);
+  EXPECT_EQ(s.optimise.method, "ga");
+  EXPECT_EQ(s.optimise.metric, "a.b");
+  EXPECT_TRUE(s.optimise.maximise);
+  EXPECT_EQ(s.optimise.population, 6);
+  EXPECT_EQ(s.optimise.iterations, 4);
+  EXPECT_EQ(s.optimise.seed, 8u);
+}
+
+TEST(SweepSpecTest, BadOptimisationsNameTheKey) {
+  const std::string axis =
+      "experiment = \"x\"\n[[axis]]\nkey = \"k\"\n"
+      "uniform = { min = 1, max = 3 }\n";
+  EXPECT_NE(LoadError(axis + "[optimise]\nmethod = \"pso\"\n")
+                .find("'optimise.metric': missing"),
+            std::string::npos);
+  EXPECT_NE(LoadError(axis + "[optimise]\nmetric = \"m\"\nmethod = \"cma\"\n")
+                .find("'cma' is not pso or ga"),
+            std::string::npos);
+  EXPECT_NE(LoadError(axis + "[optimise]\nmetric = \"m\"\ngoal = \"max\"\n")
+                .find("'max' is not minimise or maximise"),
+            std::string::npos);
+  EXPECT_NE(LoadError(axis + "[optimise]\nmetric = \"m\"\npopulation = 1\n")
+                .find("'optimise.population': must be an integer 2.."),
+            std::string::npos);
+  EXPECT_NE(LoadError(axis + "[optimise]\nmetric = \"m\"\nspeed = 1\n")
+                .find("'optimise.speed': unknown"),
+            std::string::npos);
+  EXPECT_NE(LoadError("experiment = \"x\"\n[[axis]]\nkey = \"k\"\n"
+                      "values = [1, 2]\n[optimise]\nmetric = \"m\"\n")
+                .find("must be a uniform = {min, max} interval"),
+            std::string::npos);
+  EXPECT_NE(LoadError(axis + "[optimise]\nmetric = \"m\"\n[sampling]\n"
+                             "method = \"lhs\"\npoints = 3\n")
+                .find("give [sampling] or [optimise], not both"),
+            std::string::npos);
+}
+
 TEST(SweepPointsTest, GridIsEveryCombinationFirstAxisSlowest) {
   Spec s;
   s.axes = {{"a", {"1", "2"}}, {"b", {"x", "y", "z"}}};
