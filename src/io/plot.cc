@@ -104,6 +104,11 @@ int AppendBlock(std::ostream& data, int* blocks, const Columns& cols) {
   return (*blocks)++;
 }
 
+// the data file the script being written reads: the fixed scratch name
+// while gnuplot runs, the kept copy's own name in the script kept beside
+// the PNG (set by RunGnuplot around each write of the body)
+thread_local const char* data_file_name = kDataFile;
+
 // one `'data.dat' index i using ... with ...` term of a plot or splot
 void WriteTerm(std::ostream& script, int block, const char* using_cols,
                const std::string& style, int dash, const std::string& color,
@@ -113,7 +118,7 @@ void WriteTerm(std::ostream& script, int block, const char* using_cols,
                 "' is not lines, points or "
                 "linespoints");
   }
-  script << "'" << kDataFile << "' index " << block << " using " << using_cols
+  script << "'" << data_file_name << "' index " << block << " using " << using_cols
          << " with " << style << " lw 2 dt " << dash;
   if (!color.empty()) script << " lc rgb " << Colour(color);
   script << " title " << Quoted(label);
@@ -253,22 +258,64 @@ void WriteScratchFile(const std::string& path, const std::string& text,
   }
 }
 
+// The kept copy's file stem: the PNG's own, with anything but letters,
+// digits, '.', '_' and '-' replaced by '_' (it is written into the script).
+std::string KeptStem(const std::string& png_path) {
+  std::string stem = fs::path(png_path).stem().string();
+  for (char& c : stem) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' &&
+        c != '-') {
+      c = '_';
+    }
+  }
+  return stem.empty() ? "plot" : stem;
+}
+
+using BodyWriter = std::function<void(std::ostream&, std::ostream&)>;
+
+// the whole script, reading `data_name` and writing `output_name`
+std::string Script(int width, int height, const char* data_name,
+                   const std::string& output_name, const BodyWriter& body,
+                   std::ostream& data) {
+  std::ostringstream script;
+  script << "set terminal pngcairo size " << width << "," << height
+         << " enhanced font 'sans,10'\n"
+         << "set output '" << output_name << "'\n";
+  data_file_name = data_name;
+  body(script, data);
+  data_file_name = kDataFile;
+  return script.str();
+}
+
+// The script and its data beside the PNG (<stem>.gp, <stem>.dat): `cd` to
+// the folder and `gnuplot <stem>.gp` redraws <stem>.png, restyled at will.
+void KeepScript(const std::string& png_path, int width, int height,
+                const BodyWriter& body, const std::string& data) {
+  const std::string stem = KeptStem(png_path);
+  const fs::path dir = fs::path(png_path).parent_path();
+  const std::string data_name = stem + ".dat";
+  std::ostringstream unused;
+  const std::string script =
+      "# drawn by the run; redraw with: gnuplot " + stem + ".gp\n" +
+      Script(width, height, data_name.c_str(), stem + ".png", body, unused);
+  WriteFileAtomic((dir / (stem + ".gp")).string(), script);
+  WriteFileAtomic((dir / data_name).string(), data);
+}
+
 // Runs gnuplot on a script whose body `write_body` writes (series data into
 // the data stream, read back as the fixed name data.dat) onto a `width` x
 // `height` PNG, checks that the PNG is complete and writes it atomically to
-// `png_path`. gnuplot runs in its scratch folder and sees only fixed
-// relative file names: no path or user string becomes gnuplot code. Throws
-// pg::Error naming `png_path` on failure; nothing is left under it then.
-void RunGnuplot(
-    const std::string& png_path, int width, int height,
-    const std::function<void(std::ostream&, std::ostream&)>& write_body) {
+// `png_path`, with the script and data kept beside it (KeepScript). gnuplot
+// runs in its scratch folder and sees only fixed relative file names: no
+// path or user string becomes gnuplot code. Throws pg::Error naming
+// `png_path` on failure; nothing is left under it then.
+void RunGnuplot(const std::string& png_path, int width, int height,
+                const BodyWriter& write_body) {
   Scratch scratch;
-  std::ostringstream script, data;
-  script << "set terminal pngcairo size " << width << "," << height
-         << " enhanced font 'sans,10'\n"
-         << "set output '" << kOutputFile << "'\n";
-  write_body(script, data);
-  WriteScratchFile(scratch.File(kScriptFile), script.str(), png_path);
+  std::ostringstream data;
+  const std::string script =
+      Script(width, height, kDataFile, kOutputFile, write_body, data);
+  WriteScratchFile(scratch.File(kScriptFile), script, png_path);
   WriteScratchFile(scratch.File(kDataFile), data.str(), png_path);
   ChildOptions child;
   child.argv = {"gnuplot", kScriptFile};
@@ -292,6 +339,12 @@ void RunGnuplot(
                 ReadAll(scratch.File(kErrorFile)));
   }
   WriteFileAtomic(png_path, png);
+  try {
+    KeepScript(png_path, width, height, write_body, data.str());
+  } catch (const Error& e) {
+    std::remove(png_path.c_str());  // no figure without its script
+    throw Error(where + e.what());
+  }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "src/sim/error.h"
 #include "tests/io/temp_dir.h"
@@ -38,6 +39,11 @@ PlotFigure3 Helix() {
   return f;
 }
 
+std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 TEST(Plot3Test, WritesAPng) {
   const fs::path dir = TempDir("pg_plot3");
   fs::create_directories(dir);
@@ -52,11 +58,32 @@ TEST(Plot3Test, WritesAPng) {
   EXPECT_EQ(magic[1], 'P');
   EXPECT_EQ(magic[2], 'N');
   EXPECT_EQ(magic[3], 'G');
-  // only the PNG: no temporary file is left behind
-  int files = 0;
+  // the PNG, its script and data (kept to restyle it), no temporary file
+  std::set<std::string> files;
   for (const auto& e : fs::directory_iterator(dir))
-    files += e.is_regular_file();
-  EXPECT_EQ(files, 1);
+    files.insert(e.path().filename().string());
+  EXPECT_EQ(files, (std::set<std::string>{"p3.dat", "p3.gp", "p3.png"}));
+  fs::remove_all(dir);
+}
+
+TEST(PlotTest, KeptScriptRedrawsTheSameFigure) {
+  // `gnuplot <stem>.gp` in the plot's folder draws the PNG again, byte for
+  // byte (pngcairo is deterministic for the same script and data); a name
+  // with characters gnuplot would read as code keeps a sanitised stem.
+  const fs::path dir = TempDir("pg_plot_kept");
+  fs::create_directories(dir);
+  PlotFigure f{"kept", "x [m]", "y [m]", {{"line", {0, 1, 2}, {0, 1, 4}}}};
+  const std::string path = (dir / "a'b.png").string();
+  SavePlot(f, path);
+  ASSERT_TRUE(fs::exists(dir / "a_b.gp"));
+  ASSERT_TRUE(fs::exists(dir / "a_b.dat"));
+  const std::string drawn = ReadBytes(path);
+  fs::rename(path, dir / "first.png");
+  ASSERT_EQ(std::system(("cd '" + dir.string() +
+                         "' && gnuplot a_b.gp > /dev/null 2>&1")
+                            .c_str()),
+            0);
+  EXPECT_EQ(ReadBytes((dir / "a_b.png").string()), drawn);
   fs::remove_all(dir);
 }
 
