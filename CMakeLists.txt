@@ -8,7 +8,14 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# tests and benchmarks (and GTest, Google Benchmark) only where wanted: on
+# by default in this project's own build, off when another project adds it
+# with add_subdirectory
+option(PG_BUILD_TESTS "build the tests (needs GTest)" ${PROJECT_IS_TOP_LEVEL})
+option(PG_BUILD_BENCH "build the benchmarks (needs Google Benchmark)"
+       ${PROJECT_IS_TOP_LEVEL})
 
 # every dependency is a Debian 12 package installed by tools/setup.sh
 find_package(mujoco 2.2.2 REQUIRED)
@@ -18,8 +25,12 @@ find_package(Ceres 2.1 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
+if(PG_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(PG_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 # GL backends are loaded at run time (src/render/gl_context.cc); only headers here
@@ -39,13 +50,26 @@ if(PG_SANITIZE)
   add_link_options(-fsanitize=${PG_SANITIZE})
 endif()
 
-# the project's own model files, found by programs run from any folder
-set(PG_MJCF_DIR ${CMAKE_SOURCE_DIR}/mjcf)
+# the project's model files, found by programs through $PG_MJCF_DIR or
+# ../share/mujoco_playground/mjcf beside the executable (src/sim/model.h):
+# in the build tree a link to the source's mjcf/, in an install a copy
+set(PG_DATA_SUBDIR mujoco_playground)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/${PG_DATA_SUBDIR})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/mjcf
+     ${PROJECT_BINARY_DIR}/share/${PG_DATA_SUBDIR}/mjcf SYMBOLIC)
 
-enable_testing()
+if(PG_BUILD_TESTS)
+  enable_testing()
+endif()
 add_subdirectory(src)
 add_subdirectory(controllers)
 add_subdirectory(cameras)
 add_subdirectory(experiments)
-add_subdirectory(tests)
-add_subdirectory(bench)
+if(PG_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(PG_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+# install(), the exported MujocoPlayground package and its ALIAS targets
+include(cmake/package.cmake)

@@ -17,16 +17,13 @@ function(pg_module module)
   set(PG_CORE_SOURCES "")
   include(${module}/sources.cmake)
   add_library(pg_${module} STATIC ${PG_CORE_SOURCES})
-  target_include_directories(pg_${module} PUBLIC ${CMAKE_SOURCE_DIR})
+  target_include_directories(pg_${module} PUBLIC
+                             $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
   target_compile_options(pg_${module} PRIVATE ${PG_WARNINGS})
   target_link_libraries(pg_${module} PUBLIC ${ARGN})
 endfunction()
 
 pg_module(sim mujoco::mujoco Threads::Threads)
-# only the model loader needs the folder; keeping it off the other files'
-# command lines lets identical sources in different checkouts share a cache
-set_source_files_properties(sim/model.cc PROPERTIES
-  COMPILE_DEFINITIONS PG_MJCF_DIR="${PG_MJCF_DIR}")
 pg_module(io pg_sim CLI11::CLI11 tomlplusplus::tomlplusplus
           nlohmann_json::nlohmann_json)
 pg_module(render pg_sim pg_io ${OpenCV_LIBS} PkgConfig::LIBAV Threads::Threads

@@ -29,6 +29,6 @@ function(pg_set_time_limit test seconds)
 endfunction()
 
 # each area lists its tests in its own tests.cmake
-foreach(area sim io render physics linsys crazyflie swarm fit hunting hunt vision arm pingpong formation experiments hostile opt fl_lqr payload sweep)
+foreach(area sim io render physics linsys crazyflie swarm fit hunting hunt vision arm pingpong formation experiments hostile opt fl_lqr payload sweep mjcf consumer)
   include(${area}/tests.cmake)
 endforeach()

@@ -11,6 +11,7 @@
 #include "src/io/provenance.h"
 #include "src/io/report_html.h"
 #include "src/io/shared_params.h"
+#include "src/io/write_mjcf.h"
 #include "src/sim/error.h"
 #include "src/sim/fault_injection.h"
 
@@ -46,6 +47,8 @@ struct Options {
   bool quiet = false;
   bool overwrite = false;
   bool print_config = false;
+  std::string write_mjcf;  // --write-mjcf FILE (write_mjcf.h)
+  bool write_mjcf_given = false;
 };
 
 // The resolved parameters as JSON, for metrics.json (a sweep's summary and
@@ -79,6 +82,14 @@ int ParseCommandLine(int argc, char** argv, const ExperimentSpec& spec,
   app.add_flag("--print-config", o->print_config,
                "resolve and check every parameter, print the configuration "
                "as TOML and exit (writes nothing)");
+  app.add_option_function<std::string>(
+      "--write-mjcf",
+      [o](const std::string& file) {
+        o->write_mjcf = file;
+        o->write_mjcf_given = true;
+      },
+      "write the MJCF of the model the run would simulate to FILE and exit "
+      "(no run folder)");
   app.set_version_flag("--version", VersionLine(spec.name));
   app.footer("Parameters (--set key=value or in the --config TOML file):\n" +
              params.HelpText());
@@ -203,11 +214,19 @@ int RunExperiment(int argc, char** argv, const ExperimentSpec& spec,
 
   // everything the configuration can tell is checked before the folder
   // exists; then the folder must be usable before anything is simulated
-  std::unique_ptr<RunFolder> folder;
-  try {
+  const auto resolve = [&] {
     Resolve(o, params);
     ValidateCommonParams(params);
     if (spec.validate) spec.validate(params);
+  };
+  if (o.write_mjcf_given && !o.print_config) {
+    // a validation that builds a model (pingpong's rig) records it too
+    return WriteExperimentModel(o.write_mjcf, spec, params, o.quiet, resolve,
+                                run);
+  }
+  std::unique_ptr<RunFolder> folder;
+  try {
+    resolve();
     if (o.print_config) {
       std::cout << params.ToToml();
       return 0;

@@ -14,7 +14,8 @@ list(APPEND PG_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/shared_params.cc
   ${CMAKE_CURRENT_LIST_DIR}/toml_file.cc
   ${CMAKE_CURRENT_LIST_DIR}/trace.cc
-  ${CMAKE_BINARY_DIR}/generated/pg_version.cc)
+  ${CMAKE_CURRENT_LIST_DIR}/write_mjcf.cc
+  ${PROJECT_BINARY_DIR}/generated/pg_version.cc)
 
 # The git commit, read once at configure time into one generated file. CMake
 # re-configures when HEAD or the branch it points at moves, so the commit in
@@ -24,31 +25,31 @@ set(PG_GIT_COMMIT unknown)
 find_package(Git QUIET)
 if(GIT_FOUND)
   execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse HEAD
-                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                   OUTPUT_VARIABLE pg_head OUTPUT_STRIP_TRAILING_WHITESPACE
                   RESULT_VARIABLE pg_git_rc ERROR_QUIET)
   if(pg_git_rc EQUAL 0 AND pg_head MATCHES "^[0-9a-f]+$")
     set(PG_GIT_COMMIT ${pg_head})
     execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --absolute-git-dir
-                    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                     OUTPUT_VARIABLE pg_git_dir OUTPUT_STRIP_TRAILING_WHITESPACE
                     ERROR_QUIET)
     execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --symbolic-full-name HEAD
-                    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                     OUTPUT_VARIABLE pg_ref OUTPUT_STRIP_TRAILING_WHITESPACE
                     ERROR_QUIET)
     execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --path-format=absolute --git-common-dir
-                    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                     OUTPUT_VARIABLE pg_common_dir OUTPUT_STRIP_TRAILING_WHITESPACE
                     ERROR_QUIET)
     foreach(f "${pg_git_dir}/HEAD" "${pg_common_dir}/${pg_ref}"
               "${pg_common_dir}/packed-refs")
       if(EXISTS "${f}" AND NOT IS_DIRECTORY "${f}")
-        set_property(DIRECTORY ${CMAKE_SOURCE_DIR} APPEND PROPERTY
+        set_property(DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY
                      CMAKE_CONFIGURE_DEPENDS "${f}")
       endif()
     endforeach()
   endif()
 endif()
 configure_file(${CMAKE_CURRENT_LIST_DIR}/version.cc.in
-               ${CMAKE_BINARY_DIR}/generated/pg_version.cc @ONLY)
+               ${PROJECT_BINARY_DIR}/generated/pg_version.cc @ONLY)

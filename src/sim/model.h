@@ -31,7 +31,16 @@ ModelPtr LoadModelString(const std::string& xml, const std::string& name,
 // integrator, offscreen size) before building data.
 std::shared_ptr<mjModel> CopyModel(const mjModel* m);
 
-// Absolute path of a file in the project's mjcf/ folder.
+// The folder of the project's MJCF models: $PG_MJCF_DIR when set (it must
+// be a folder), else kMjcfFromExecutable beside the running program (an
+// install's bin/ -> share/mujoco_playground/mjcf; the build tree links
+// build/share/mujoco_playground/mjcf to the source's mjcf/). Throws
+// pg::Error naming what was tried.
+inline constexpr const char* kMjcfFromExecutable =
+    "../share/mujoco_playground/mjcf";
+std::string MjcfDir();
+
+// Path of a file in MjcfDir().
 std::string MjcfPath(const std::string& file);
 
 // Id of a named element, or throws pg::Error "<who>: <type> '<name>' not

@@ -5,6 +5,7 @@
 
 #include "src/sim/error.h"
 #include "src/sim/fault_injection.h"
+#include "src/sim/model_writer.h"
 
 namespace pg {
 namespace {
@@ -82,6 +83,8 @@ void Simulation::AddPlantState(std::shared_ptr<PlantState> plant_state) {
 
 void Simulation::Start() {
   if (started_) return;
+  // --write-mjcf: the model as it is about to run (model_writer.h)
+  NoteModelStarted(model_.get());
   // debug.nan_at_s, for every experiment alike (fault_injection.h)
   if (NanInjectionTime() >= 0) {
     force_models_.push_back(

@@ -68,7 +68,9 @@ class Simulation : public CallbackTarget {
 
   // Binds controllers and checks their periods against the physics step;
   // called by the first Step if not called before. The state in data() is
-  // kept (set initial conditions before or after). Throws pg::Error.
+  // kept (set initial conditions before or after). Throws pg::Error. While
+  // a model is to be written (--write-mjcf, model_writer.h) it writes the
+  // model and throws ModelWritten instead.
   void Start();
 
   // One physics step. Throws DivergenceError on divergence.
