@@ -27,6 +27,8 @@ expect(missing_folder "no_such/out.xml': folder 'no_such' does not exist"
        ${EXE} --write-mjcf no_such/out.xml)
 expect(a_folder "'a_folder': is a folder"
        ${EXE} --write-mjcf a_folder)
+string(REPEAT "m" 5000 long)
+expect(long_name "${long}" ${EXE} --write-mjcf ${long}.xml)
 expect(bad_key "swarm.n" ${EXE} --set swarm.n=0 --write-mjcf out.xml)
 expect(no_value "write-mjcf" ${EXE} --write-mjcf)
 expect(no_model "simulates no MuJoCo model"
