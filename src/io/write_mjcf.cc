@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 class ScratchDir {
  public:
   ScratchDir() {
-    std::string t = (fs::temp_directory_path() / "pg_write_mjcf_XXXXXX").string();
+    std::string t =
+        (fs::temp_directory_path() / "pg_write_mjcf_XXXXXX").string();
     if (!mkdtemp(t.data())) {
       throw Error("--write-mjcf: cannot create a scratch folder in '" +
                   fs::temp_directory_path().string() + "'");

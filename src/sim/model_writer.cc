@@ -52,9 +52,8 @@ bool StandsAlone(const std::string& xml) {
 // mj_saveLastXML of `m` into a temporary file, read back; MuJoCo's last
 // XML must be m's source (the caller has just compiled it)
 std::string SaveLastXml(const mjModel* m) {
-  std::string tmp = (std::filesystem::temp_directory_path() /
-                     "pg_model_XXXXXX.xml")
-                        .string();
+  std::string tmp =
+      (std::filesystem::temp_directory_path() / "pg_model_XXXXXX.xml").string();
   const int fd = mkstemps(tmp.data(), 4);
   if (fd < 0) throw Error("cannot write the model: no temporary file");
   close(fd);

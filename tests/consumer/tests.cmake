@@ -25,3 +25,8 @@ add_test(NAME package.consumer
 set_tests_properties(package.consumer PROPERTIES
                      FIXTURES_REQUIRED pg_staged_install LABELS package
                      TIMEOUT 300)
+add_test(NAME package.installed_models
+         COMMAND ${CMAKE_COMMAND} -DPREFIX=${pg_stage}
+                 -P ${CMAKE_CURRENT_LIST_DIR}/installed_models.cmake)
+set_tests_properties(package.installed_models PROPERTIES
+                     FIXTURES_REQUIRED pg_staged_install LABELS package)

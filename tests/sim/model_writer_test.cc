@@ -20,9 +20,9 @@ namespace pg {
 namespace {
 
 namespace fs = std::filesystem;
+using test::ErrorOf;
 using ::testing::HasSubstr;
 using ::testing::Not;
-using test::ErrorOf;
 
 // Starts a Simulation of `model` with a hook set; returns the MJCF the
 // hook got (nullopt if Start did not stop with ModelWritten).
