@@ -29,3 +29,13 @@ add_test(NAME mjcf.write_errors
                  -DDIR=${PROJECT_BINARY_DIR}/mjcf_check/errors
                  -P ${CMAKE_CURRENT_LIST_DIR}/write_errors.cmake)
 set_tests_properties(mjcf.write_errors PROPERTIES LABELS unit TIMEOUT 60)
+
+if(PG_MUJOCO_TESTSPEED)
+  add_test(NAME mjcf.sizes
+           COMMAND ${CMAKE_COMMAND} -DSWARM=$<TARGET_FILE:swarm_flight>
+                   -DHUNT=$<TARGET_FILE:hunt>
+                   -DTESTSPEED=${PG_MUJOCO_TESTSPEED}
+                   -DDIR=${PROJECT_BINARY_DIR}/mjcf_check/sizes
+                   -P ${CMAKE_CURRENT_LIST_DIR}/sizes.cmake)
+  set_tests_properties(mjcf.sizes PROPERTIES LABELS unit TIMEOUT 60)
+endif()
