@@ -19,6 +19,13 @@ endforeach()
 # headers keep their paths (#include "src/sim/simulation.h") under
 # include/mujoco_playground; models go where the programs look for them
 set(pg_include_dir ${CMAKE_INSTALL_INCLUDEDIR}/${PG_DATA_SUBDIR})
+if(NOT CMAKE_INSTALL_BINDIR STREQUAL "bin" OR
+   NOT CMAKE_INSTALL_DATADIR STREQUAL "share")
+  message(WARNING "installed programs look for their models at "
+          "../share/${PG_DATA_SUBDIR}/mjcf beside them (src/sim/model.h); "
+          "with CMAKE_INSTALL_BINDIR=${CMAKE_INSTALL_BINDIR} and "
+          "CMAKE_INSTALL_DATADIR=${CMAKE_INSTALL_DATADIR} they need PG_MJCF_DIR")
+endif()
 set(pg_mjcf_dir ${CMAKE_INSTALL_DATADIR}/${PG_DATA_SUBDIR}/mjcf)
 set(pg_config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/${pg_package})
 
