@@ -7,6 +7,12 @@ namespace pg::cf {
 void Commander::Reset() {
   link_.Reset();
   onboard_.Reset();
+  exact_.Reset();
+}
+
+void Commander::UseFirmwareCommander() {
+  use_exact_ = true;
+  link_.SetFifo(true, false);
 }
 
 void Commander::send_position_setpoint(double x, double y, double z,
@@ -110,6 +116,10 @@ void Commander::stop() {
 Setpoint Commander::Update(double t, const State& st) {
   link_.Transmit(t);
   Packet p;
+  if (use_exact_) {
+    while (link_.Receive(t, p)) exact_.Receive(p, t);
+    return exact_.Update(t, st);
+  }
   while (link_.Receive(t, p)) onboard_.Receive(p, st, t);
   return onboard_.Update(t);
 }

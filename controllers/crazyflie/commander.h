@@ -8,11 +8,14 @@
 // Units as in cflib: metres, degrees, degrees per second, thrust in PWM
 // counts (0..65535). Attitude signs are the firmware's internal ones: roll
 // positive = right side down, pitch positive = nose up (legacy sign), yaw and
-// yaw rate positive = counter-clockwise seen from above.
+// yaw rate positive = counter-clockwise seen from above. cflib's own signs,
+// packets and the firmware's set-point priorities: cflib.h, which switches
+// this commander to the firmware's (UseFirmwareCommander).
 #ifndef CONTROLLERS_CRAZYFLIE_COMMANDER_H_
 #define CONTROLLERS_CRAZYFLIE_COMMANDER_H_
 
 #include "controllers/crazyflie/cascade.h"
+#include "controllers/crazyflie/firmware_commander.h"
 #include "controllers/crazyflie/onboard_commander.h"
 #include "controllers/crazyflie/radio_link.h"
 
@@ -22,7 +25,17 @@ class Commander {
  public:
   explicit Commander(const RadioConfig& radio = {},
                      const WatchdogConfig& wd = {})
-      : link_(radio), onboard_(wd) {}
+      : link_(radio), onboard_(wd), exact_(wd) {}
+
+  // From now on the drone runs the firmware's commander
+  // (firmware_commander.h: priorities, high-level commander at 100 Hz,
+  // watchdog, thrust lock) and the host sends like cflib: every packet
+  // once, in order, one per radio slot, none resent. Before Start().
+  void UseFirmwareCommander();
+  bool uses_firmware_commander() const { return use_exact_; }
+  // queues one packet as it is (cflib.h encodes them)
+  void Send(const Packet& p) { link_.Queue(p); }
+  const FirmwareCommander& firmware_commander() const { return exact_; }
 
   // low-level set-points (cflib Commander)
   void send_position_setpoint(double x, double y, double z, double yaw_deg);
@@ -72,6 +85,8 @@ class Commander {
 
   RadioLink link_;
   OnboardCommander onboard_;
+  FirmwareCommander exact_;
+  bool use_exact_ = false;
 };
 
 }  // namespace pg::cf

@@ -104,6 +104,9 @@ void OnboardCommander::Receive(const Packet& p, const State& st, double t) {
       hl_landing_ = false;
       break;
     }
+    case Kind::kNotifyStop:  // priorities: firmware_commander.h only
+    case Kind::kGroupMask:
+      break;
   }
 }
 

@@ -17,10 +17,16 @@ void RadioLink::Reset() {
   next_slot_ = 0;
   have_pending_ = streaming_ = false;
   in_flight_.clear();
+  queue_.clear();
   sent_ = lost_ = delivered_ = 0;
 }
 
 void RadioLink::Queue(const Packet& p) {
+  if (cfg_.fifo) {
+    queue_.push_back(p);
+    streaming_ = false;
+    return;
+  }
   pending_ = p;
   have_pending_ = true;
   streaming_ = cfg_.stream && p.kind == Packet::Kind::kLow;
@@ -28,6 +34,11 @@ void RadioLink::Queue(const Packet& p) {
 
 void RadioLink::Transmit(double t) {
   while (next_slot_ <= t + kEps) {
+    if (!queue_.empty()) {
+      pending_ = queue_.front();
+      queue_.pop_front();
+      have_pending_ = true;
+    }
     if (have_pending_ || streaming_) {
       ++sent_;
       const bool lost = cfg_.loss > 0.0 && rng_.Uniform() < cfg_.loss;

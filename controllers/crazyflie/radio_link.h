@@ -26,17 +26,40 @@ struct RadioConfig {
   // resend the last low-level set-point every period (the cflib loop of
   // seed 002); false sends each send_*() call once
   bool stream = true;
+  // queue every packet and send them in order, one per slot (cflib's send
+  // queue); false: a newer packet replaces one not yet sent
+  bool fifo = false;
 };
 
 // What a packet carries (crtp commander and high-level commander packets).
 struct Packet {
-  enum class Kind { kLow, kStop, kTakeoff, kLand, kGoTo, kHlStop };
+  // kNotifyStop: the generic commander's meta command notify-setpoint-stop;
+  // kGroupMask: the high-level commander's set_group_mask
+  enum class Kind {
+    kLow,
+    kStop,
+    kTakeoff,
+    kLand,
+    kGoTo,
+    kHlStop,
+    kNotifyStop,
+    kGroupMask
+  };
   Kind kind = Kind::kLow;
   Setpoint sp;                 // kLow
   double a[4] = {0, 0, 0, 0};  // x, y, z [m], yaw [deg] of a move
   double duration = 0;         // of a move [s]
   bool relative = false;       // go_to relative to the current target
-  double arrival = 0;          // [s], set by the link
+  // high-level packets of the firmware commander (firmware_commander.h):
+  // the group mask they address (0 = all), take-off / land with the
+  // current yaw, go_to's linear interpolation
+  int group_mask = 0;
+  bool use_current_yaw = false;
+  bool linear = false;
+  // a legacy RPYT set-point (send_setpoint): sp.thrust is the raw thrust,
+  // which the firmware commander locks and clamps
+  bool rpyt = false;
+  double arrival = 0;  // [s], set by the link
 };
 
 class RadioLink {
@@ -47,7 +70,15 @@ class RadioLink {
   // low-level set-point keeps streaming when RadioConfig::stream is set
   void Queue(const Packet& p);
   // the host stops sending (a lost link or a crashed script)
-  void StopStreaming() { streaming_ = have_pending_ = false; }
+  void StopStreaming() {
+    streaming_ = have_pending_ = false;
+    queue_.clear();
+  }
+  // switches the send queue (RadioConfig::fifo) and streaming
+  void SetFifo(bool fifo, bool stream) {
+    cfg_.fifo = fifo;
+    cfg_.stream = stream;
+  }
 
   // Sends the packets of every radio slot up to time t [s].
   void Transmit(double t);
@@ -65,6 +96,7 @@ class RadioLink {
   double next_slot_ = 0;
   bool have_pending_ = false, streaming_ = false;
   Packet pending_;
+  std::deque<Packet> queue_;  // RadioConfig::fifo
   std::deque<Packet> in_flight_;
   long sent_ = 0, lost_ = 0, delivered_ = 0;
 };

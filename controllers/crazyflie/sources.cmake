@@ -2,12 +2,14 @@ list(APPEND PG_CONTROLLER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/accelerometers.cc
   ${CMAKE_CURRENT_LIST_DIR}/aero.cc
   ${CMAKE_CURRENT_LIST_DIR}/cascade.cc
+  ${CMAKE_CURRENT_LIST_DIR}/cflib.cc
   ${CMAKE_CURRENT_LIST_DIR}/commander.cc
   ${CMAKE_CURRENT_LIST_DIR}/controller_pid.cc
   ${CMAKE_CURRENT_LIST_DIR}/crazyflie_mjcf.cc
   ${CMAKE_CURRENT_LIST_DIR}/downwash.cc
   ${CMAKE_CURRENT_LIST_DIR}/estimator.cc
   ${CMAKE_CURRENT_LIST_DIR}/firmware.cc
+  ${CMAKE_CURRENT_LIST_DIR}/firmware_commander.cc
   ${CMAKE_CURRENT_LIST_DIR}/flight_controller.cc
   ${CMAKE_CURRENT_LIST_DIR}/formation.cc
   ${CMAKE_CURRENT_LIST_DIR}/formation_script.cc

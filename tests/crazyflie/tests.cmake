@@ -23,3 +23,9 @@ target_compile_definitions(firmware_trace_test PRIVATE
   PG_FIRMWARE_TRACES="${CMAKE_CURRENT_LIST_DIR}/../data/firmware_traces"
   PG_REPLAY_BIN="$<TARGET_FILE:cf_firmware_replay>")
 add_dependencies(firmware_trace_test cf_firmware_replay)
+
+# cflib's host API on the firmware's commander (priorities, watchdog,
+# high-level commander) and flights written as Bitcraze's examples
+pg_add_test(cflib_test
+  ${CMAKE_CURRENT_LIST_DIR}/cflib_commander_test.cc
+  ${CMAKE_CURRENT_LIST_DIR}/cflib_flight_test.cc)
