@@ -117,6 +117,7 @@ Setpoint Commander::Update(double t, const State& st) {
   link_.Transmit(t);
   Packet p;
   if (use_exact_) {
+    exact_.Boot(st);
     while (link_.Receive(t, p)) exact_.Receive(p, t);
     return exact_.Update(t, st);
   }

@@ -101,6 +101,15 @@ Plan7 PlanNoJerk(double t0, double duration, const double p0[4],
 
 void FirmwareCommander::Reset() { *this = FirmwareCommander(wd_); }
 
+void FirmwareCommander::Boot(const State& st) {
+  if (booted_) return;
+  booted_ = true;
+  pos_ = st.position;
+  vel_ = st.velocity;
+  yaw_ = Rad(st.yaw_deg);
+  last_state_ = st;
+}
+
 void FirmwareCommander::SetSetpoint(const Setpoint& sp, int priority,
                                     double t) {
   // commander.c commanderSetSetpoint

@@ -64,6 +64,11 @@ class FirmwareCommander {
  public:
   explicit FirmwareCommander(const WatchdogConfig& wd = {}) : wd_(wd) {}
 
+  // The estimate at the first tick, before its packets: the planner's
+  // last set-point starts there (the firmware's starts at 0 and learns the
+  // state at its first 100 Hz tick, 10 ms after boot, before any host can
+  // connect; here a script may send at t = 0). Later calls do nothing.
+  void Boot(const State& st);
   // A packet delivered at time t [s] (any time within the tick).
   void Receive(const Packet& p, double t);
   // The set-point for the controller at the tick of time t [s] (1 kHz,
@@ -96,7 +101,7 @@ class FirmwareCommander {
   Setpoint sp_;
   double sp_time_ = 0;
   int priority_ = kPriorityDisable;
-  bool thrust_locked_ = true, locked_ = false;
+  bool thrust_locked_ = true, locked_ = false, booted_ = false;
   State last_state_;
   PlanState plan_state_ = PlanState::kIdle;
   Plan7 plan_;

@@ -17,7 +17,6 @@ void RadioLink::Reset() {
   next_slot_ = 0;
   have_pending_ = streaming_ = false;
   in_flight_.clear();
-  queue_.clear();
   sent_ = lost_ = delivered_ = 0;
 }
 

@@ -27,7 +27,8 @@ struct RadioConfig {
   // seed 002); false sends each send_*() call once
   bool stream = true;
   // queue every packet and send them in order, one per slot (cflib's send
-  // queue); false: a newer packet replaces one not yet sent
+  // queue; the host's, so Reset keeps it: packets queued before the start
+  // go out after it); false: a newer packet replaces one not yet sent
   bool fifo = false;
 };
 
