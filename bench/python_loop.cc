@@ -1,9 +1,9 @@
 // The C++ baseline of bench/bench_python.py: the same swarm as
 // playground.Swarm(n) (lean plant, firmware, 1 ms step, seed 1), every
 // drone taking off with cflib's high-level commander, stepped `steps` times
-// in a plain C++ loop. Prints the steps per second.
+// in a plain C++ loop. Prints the steps per second of process CPU time.
 //   bench_python_loop N_DRONES STEPS
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -38,11 +38,9 @@ int main(int argc, char** argv) {
         std::make_unique<cf::cflib::Crazyflie>(swarm.firmware(i).commander()));
   swarm.Start();
   for (auto& c : cfs) c->high_level_commander.takeoff(1.0, 2.0);
-  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t t0 = std::clock();
   for (long k = 0; k < steps; ++k) swarm.sim().Step();
-  const double s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
-          .count();
+  const double s = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
   std::printf("%.1f\n", steps / s);
   return 0;
 }
