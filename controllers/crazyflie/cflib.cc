@@ -193,8 +193,52 @@ void HighLevelCommander::go_to(double x, double y, double z, double yaw,
   link_->Send(p);
 }
 
+void HighLevelCommander::start_trajectory(int trajectory_id, double time_scale,
+                                          bool relative_position,
+                                          bool relative_yaw, bool reversed,
+                                          int group_mask) {
+  if (reversed)
+    throw std::invalid_argument(
+        "start_trajectory: reversed trajectories are not modelled");
+  if (trajectory_id < 0 || trajectory_id > 255)
+    throw std::invalid_argument("trajectory_id must be 0..255");
+  Packet p = Move(Packet::Kind::kStartTrajectory, group_mask);
+  p.traj_id = trajectory_id;  // COMMAND_START_TRAJECTORY_2
+  p.time_scale = F(time_scale);
+  p.relative = relative_position;
+  p.relative_yaw = relative_yaw;
+  link_->Send(p);
+}
+
+void HighLevelCommander::define_trajectory(int trajectory_id, int offset,
+                                           int n_pieces, int type) {
+  if (type != TRAJECTORY_TYPE_POLY4D)
+    throw std::invalid_argument(
+        "define_trajectory: compressed trajectories are not modelled");
+  if (trajectory_id < 0 || trajectory_id > 255 || offset < 0 || n_pieces < 0 ||
+      n_pieces > 255)
+    throw std::invalid_argument(
+        "define_trajectory: id and n_pieces 0..255, offset >= 0");
+  Packet p;
+  p.kind = Packet::Kind::kDefineTrajectory;
+  p.traj_id = trajectory_id;
+  p.traj_offset = offset;
+  p.traj_pieces = n_pieces;
+  link_->Send(p);
+}
+
+bool TrajectoryMemory::write_data_sync(int start_addr) {
+  std::vector<float> words;
+  for (const Poly4D& piece : trajectory) {
+    for (const Poly4D::Poly* poly : {&piece.x, &piece.y, &piece.z, &piece.yaw})
+      for (double v : poly->values) words.push_back(static_cast<float>(v));
+    words.push_back(static_cast<float>(piece.duration));
+  }
+  return link_->firmware_commander().WriteTrajectoryMemory(start_addr, words);
+}
+
 Crazyflie::Crazyflie(cf::Commander& link)
-    : commander(link), high_level_commander(link) {
+    : commander(link), high_level_commander(link), trajectory_memory(link) {
   link.UseFirmwareCommander();
 }
 

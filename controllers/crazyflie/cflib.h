@@ -32,6 +32,12 @@
 //    them).
 //  - HighLevelCommander: yaw in radians; takeoff and land default to yaw
 //    0.0 (None = keep the current yaw: std::nullopt); group mask 0 = all.
+//    Trajectories as cflib's autonomous_sequence_high_level.py uploads
+//    them: Poly4D pieces into cf.trajectory_memory (cflib's
+//    cf.mem.get_mems(MemoryElement.TYPE_TRAJ)[0]), write_data_sync(),
+//    define_trajectory(id, offset, n_pieces), start_trajectory(id, ...).
+//    The upload is instant here (the memory protocol is not modelled);
+//    reversed and compressed trajectories throw std::invalid_argument.
 // Errors as cflib's: send_setpoint with thrust outside 0..0xFFFF throws
 // std::invalid_argument.
 #ifndef CONTROLLERS_CRAZYFLIE_CFLIB_H_
@@ -40,6 +46,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "controllers/crazyflie/commander.h"
 
@@ -78,6 +85,8 @@ class Commander {
 class HighLevelCommander {
  public:
   static constexpr int ALL_GROUPS = 0;
+  static constexpr int TRAJECTORY_TYPE_POLY4D = 0;
+  static constexpr int TRAJECTORY_TYPE_POLY4D_COMPRESSED = 1;
   explicit HighLevelCommander(cf::Commander& link) : link_(&link) {}
 
   void set_group_mask(int group_mask = ALL_GROUPS);
@@ -89,6 +98,37 @@ class HighLevelCommander {
   void go_to(double x, double y, double z, double yaw, double duration_s,
              bool relative = false, bool linear = false,
              int group_mask = ALL_GROUPS);
+  void start_trajectory(int trajectory_id, double time_scale = 1.0,
+                        bool relative_position = false,
+                        bool relative_yaw = false, bool reversed = false,
+                        int group_mask = ALL_GROUPS);
+  // offset in bytes of the trajectory memory (132 bytes a piece)
+  void define_trajectory(int trajectory_id, int offset, int n_pieces,
+                         int type = TRAJECTORY_TYPE_POLY4D);
+
+ private:
+  cf::Commander* link_;
+};
+
+// cflib.crazyflie.mem.Poly4D: per axis (x, y, z [m], yaw [rad]) eight
+// coefficients of t^0..t^7, t in seconds from the piece's start.
+struct Poly4D {
+  struct Poly {
+    std::array<double, 8> values{};
+  };
+  double duration = 0;  // [s]
+  Poly x, y, z, yaw;
+};
+
+// cflib.crazyflie.mem.TrajectoryMemory
+class TrajectoryMemory {
+ public:
+  explicit TrajectoryMemory(cf::Commander& link) : link_(&link) {}
+  std::vector<Poly4D> trajectory;
+  // Poly4D.pack (float32: x, y, z, yaw coefficients, then the duration)
+  // into the drone's 4096-byte memory from byte start_addr; false if it
+  // does not fit.
+  bool write_data_sync(int start_addr = 0);
 
  private:
   cf::Commander* link_;
@@ -102,6 +142,7 @@ struct Crazyflie {
   explicit Crazyflie(cf::Commander& link);
   Commander commander;
   HighLevelCommander high_level_commander;
+  TrajectoryMemory trajectory_memory;
 };
 
 // cflib.utils.encoding.compress_quaternion of [qx, qy, qz, qw], and the

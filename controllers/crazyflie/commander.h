@@ -36,6 +36,7 @@ class Commander {
   // queues one packet as it is (cflib.h encodes them)
   void Send(const Packet& p) { link_.Queue(p); }
   const FirmwareCommander& firmware_commander() const { return exact_; }
+  FirmwareCommander& firmware_commander() { return exact_; }
 
   // low-level set-points (cflib Commander)
   void send_position_setpoint(double x, double y, double z, double yaw_deg);

@@ -99,7 +99,13 @@ Plan7 PlanNoJerk(double t0, double duration, const double p0[4],
   return plan;
 }
 
-void FirmwareCommander::Reset() { *this = FirmwareCommander(wd_); }
+void FirmwareCommander::Reset() {
+  // the trajectory memory stays: an upload before the first step (the
+  // simulation's boot) is kept
+  std::vector<float> memory = std::move(traj_memory_);
+  *this = FirmwareCommander(wd_);
+  traj_memory_ = std::move(memory);
+}
 
 void FirmwareCommander::Boot(const State& st) {
   if (booted_) return;
@@ -170,6 +176,13 @@ void FirmwareCommander::HighLevel(const Packet& p, double t) {
     case Kind::kGoTo:
       if (InGroup(p.group_mask)) GoTo(p, t);
       break;
+    case Kind::kDefineTrajectory:  // define_trajectory
+      if (p.traj_id >= 0 && p.traj_id < kTrajectoryDefinitions)
+        definitions_[p.traj_id] = {true, p.traj_offset, p.traj_pieces};
+      break;
+    case Kind::kStartTrajectory:
+      if (InGroup(p.group_mask)) StartTrajectory(p, t);
+      break;
     default:
       break;
   }
@@ -186,6 +199,7 @@ void FirmwareCommander::TakeoffOrLand(const Packet& p, double t,
                         curr_yaw + Shortest(curr_yaw, hover_yaw)};
   const double zero[4] = {0, 0, 0, 0};
   plan_ = PlanNoJerk(t, p.duration, p0, zero, zero, p1, zero, zero);
+  flying_traj_ = false;
   plan_state_ = next;
 }
 
@@ -200,7 +214,7 @@ void FirmwareCommander::GoTo(const Packet& p, double t) {
     pos[3] = yaw_;
     vel[3] = 0.0;  // omega is zero in the go_to's static eval
   } else {
-    plan_.Eval(t, pos, vel, acc);
+    EvalPlan(t, pos, vel, acc);
   }
   double goal[4] = {p.a[0], p.a[1], p.a[2], p.a[3]};
   if (p.relative)
@@ -217,7 +231,47 @@ void FirmwareCommander::GoTo(const Packet& p, double t) {
   } else {
     plan_ = PlanNoJerk(t, p.duration, pos, vel, acc, goal, zero, zero);
   }
+  flying_traj_ = false;
   plan_state_ = PlanState::kFlying;
+}
+
+void FirmwareCommander::EvalPlan(double t, double pos[4], double vel[4],
+                                 double acc[4]) const {
+  if (flying_traj_) {
+    traj_.Eval(t, pos, vel, acc);
+  } else {
+    plan_.Eval(t, pos, vel, acc);
+  }
+}
+
+void FirmwareCommander::StartTrajectory(const Packet& p, double t) {
+  // start_trajectory2 and planner.c plan_start_trajectory (not reversed)
+  if (p.traj_id < 0 || p.traj_id >= kTrajectoryDefinitions) return;
+  const Definition& d = definitions_[p.traj_id];
+  if (!d.defined) return;
+  PiecewiseTrajectory traj;
+  if (!ReadPieces(traj_memory_, d.offset, d.n_pieces, traj.pieces)) return;
+  traj.t_begin = t;
+  traj.timescale = p.time_scale;
+  if (p.relative) {
+    double pos[4], vel[4], acc[4];
+    traj.Eval(t, pos, vel, acc);  // no shift yet: the start point
+    for (int k = 0; k < 3; ++k) traj.shift[k] = pos_[k] - pos[k];
+    if (p.relative_yaw)
+      traj.shift_yaw = Shortest(Normalize(pos[3]), Normalize(yaw_));
+  }
+  traj_ = traj;
+  flying_traj_ = true;
+  plan_state_ = PlanState::kFlying;
+}
+
+bool FirmwareCommander::WriteTrajectoryMemory(int addr,
+                                              const std::vector<float>& words) {
+  if (addr < 0 || addr % 4 != 0) return false;
+  const std::size_t first = static_cast<std::size_t>(addr) / 4;
+  if (first + words.size() > traj_memory_.size()) return false;
+  std::copy(words.begin(), words.end(), traj_memory_.begin() + first);
+  return true;
 }
 
 bool FirmwareCommander::HighLevelSetpoint(double t, const State& st,
@@ -234,7 +288,7 @@ bool FirmwareCommander::HighLevelSetpoint(double t, const State& st,
     return true;
   }
   double pos[4], vel[4], acc[4];
-  plan_.Eval(t, pos, vel, acc);
+  EvalPlan(t, pos, vel, acc);
   out = Setpoint{};
   out.x = out.y = out.z = out.yaw = Mode::kAbs;
   for (int k = 0; k < 3; ++k) {

@@ -22,18 +22,23 @@
 //    above 60000 is 60000.
 // Plans are the planner's 7th-order polynomials (pos, vel, acc at the start,
 // rest at the end, zero jerk at both ends; piecewise_plan_7th_order_no_jerk)
-// in double, not the firmware's float. Not modelled: arming, the tumble and
-// crash checks, uploaded trajectories, spirals, the quaternion set-point
-// mode (full-state set-points fly their yaw as an absolute yaw).
+// in double, not the firmware's float. Uploaded trajectories (trajectory.h:
+// define_trajectory, start_trajectory with time scale and relative
+// position and yaw) as the firmware's; reversed and compressed ones are not
+// modelled. Neither are arming, the tumble and crash checks, spirals and the
+// quaternion set-point mode (full-state set-points fly their yaw as an
+// absolute yaw).
 // Units: metres, seconds, degrees (yaw of the planner in radians inside).
 #ifndef CONTROLLERS_CRAZYFLIE_FIRMWARE_COMMANDER_H_
 #define CONTROLLERS_CRAZYFLIE_FIRMWARE_COMMANDER_H_
 
 #include <array>
+#include <vector>
 
 #include "controllers/crazyflie/cascade.h"
 #include "controllers/crazyflie/onboard_commander.h"
 #include "controllers/crazyflie/radio_link.h"
+#include "controllers/crazyflie/trajectory.h"
 
 namespace pg::cf {
 
@@ -85,6 +90,10 @@ class FirmwareCommander {
            plan_state_ == PlanState::kLanding;
   }
   double last_setpoint_time() const { return sp_time_; }
+  // The trajectory memory (crtpCommanderHighLevelWriteTrajectory): float32
+  // words from byte `addr`; false if they do not fit or addr is not
+  // float-aligned. Reset keeps the memory.
+  bool WriteTrajectoryMemory(int addr, const std::vector<float>& words);
 
  private:
   enum class PlanState { kIdle, kDisabled, kFlying, kLanding };
@@ -93,6 +102,9 @@ class FirmwareCommander {
   void HighLevel(const Packet& p, double t);
   void TakeoffOrLand(const Packet& p, double t, PlanState next);
   void GoTo(const Packet& p, double t);
+  void StartTrajectory(const Packet& p, double t);
+  // the current plan (a move or an uploaded trajectory) at time t
+  void EvalPlan(double t, double pos[4], double vel[4], double acc[4]) const;
   bool InGroup(int mask) const {
     return mask == 0 || (mask & group_mask_) != 0;
   }
@@ -105,6 +117,15 @@ class FirmwareCommander {
   State last_state_;
   PlanState plan_state_ = PlanState::kIdle;
   Plan7 plan_;
+  PiecewiseTrajectory traj_;
+  bool flying_traj_ = false;  // plan is traj_, not plan_
+  std::vector<float> traj_memory_ =
+      std::vector<float>(kTrajectoryMemoryBytes / 4, 0.0f);
+  struct Definition {
+    bool defined = false;
+    int offset = 0, n_pieces = 0;
+  };
+  std::array<Definition, kTrajectoryDefinitions> definitions_{};
   // the planner's "last set-point" (pos, vel [world], yaw [rad])
   std::array<double, 3> pos_{}, vel_{};
   double yaw_ = 0;

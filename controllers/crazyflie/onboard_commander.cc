@@ -104,8 +104,10 @@ void OnboardCommander::Receive(const Packet& p, const State& st, double t) {
       hl_landing_ = false;
       break;
     }
-    case Kind::kNotifyStop:  // priorities: firmware_commander.h only
+    case Kind::kNotifyStop:  // firmware_commander.h only
     case Kind::kGroupMask:
+    case Kind::kDefineTrajectory:
+    case Kind::kStartTrajectory:
       break;
   }
 }

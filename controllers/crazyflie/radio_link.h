@@ -44,7 +44,9 @@ struct Packet {
     kGoTo,
     kHlStop,
     kNotifyStop,
-    kGroupMask
+    kGroupMask,
+    kDefineTrajectory,
+    kStartTrajectory
   };
   Kind kind = Kind::kLow;
   Setpoint sp;                 // kLow
@@ -60,6 +62,11 @@ struct Packet {
   // a legacy RPYT set-point (send_setpoint): sp.thrust is the raw thrust,
   // which the firmware commander locks and clamps
   bool rpyt = false;
+  // define_trajectory / start_trajectory: id, byte offset and pieces in
+  // the trajectory memory; time scale, relative position and yaw
+  int traj_id = 0, traj_offset = 0, traj_pieces = 0;
+  double time_scale = 1.0;
+  bool relative_yaw = false;
   double arrival = 0;  // [s], set by the link
 };
 

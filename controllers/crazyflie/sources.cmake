@@ -29,4 +29,5 @@ list(APPEND PG_CONTROLLER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/swarm_metrics.cc
   ${CMAKE_CURRENT_LIST_DIR}/telemetry.cc
   ${CMAKE_CURRENT_LIST_DIR}/test_stand.cc
-  ${CMAKE_CURRENT_LIST_DIR}/thrust_map.cc)
+  ${CMAKE_CURRENT_LIST_DIR}/thrust_map.cc
+  ${CMAKE_CURRENT_LIST_DIR}/trajectory.cc)

@@ -27,7 +27,9 @@ from ._core import (  # noqa: F401
     DivergenceError,
     HighLevelCommander,
     Model,
+    Poly4D,
     Swarm,
+    TrajectoryMemory,
     crazyflie_mjcf,
 )
 

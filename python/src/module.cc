@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl_bind.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +17,8 @@
 #include "python/src/handles.h"
 #include "src/sim/error.h"
 #include "src/sim/model.h"
+
+PYBIND11_MAKE_OPAQUE(std::vector<pg::cf::cflib::Poly4D>)
 
 namespace py = pybind11;
 using pg::python::Drone;
@@ -226,7 +229,63 @@ void BindCflib(py::module_& m) {
       .def("stop", &H::stop, py::arg("group_mask") = H::ALL_GROUPS)
       .def("go_to", &H::go_to, py::arg("x"), py::arg("y"), py::arg("z"),
            py::arg("yaw"), py::arg("duration_s"), py::arg("relative") = false,
-           py::arg("linear") = false, py::arg("group_mask") = H::ALL_GROUPS);
+           py::arg("linear") = false, py::arg("group_mask") = H::ALL_GROUPS)
+      .def_readonly_static("TRAJECTORY_TYPE_POLY4D", &H::TRAJECTORY_TYPE_POLY4D)
+      .def("start_trajectory", &H::start_trajectory, py::arg("trajectory_id"),
+           py::arg("time_scale") = 1.0, py::arg("relative_position") = false,
+           py::arg("relative_yaw") = false, py::arg("reversed") = false,
+           py::arg("group_mask") = H::ALL_GROUPS)
+      .def("define_trajectory", &H::define_trajectory, py::arg("trajectory_id"),
+           py::arg("offset"), py::arg("n_pieces"),
+           py::arg("type") = H::TRAJECTORY_TYPE_POLY4D);
+  using P = cf::cflib::Poly4D;
+  py::class_<P> poly4d(m, "Poly4D",
+                       "cflib.crazyflie.mem.Poly4D (x, y, z [m], yaw [rad])");
+  py::class_<P::Poly>(poly4d, "Poly")
+      .def(py::init([](std::vector<double> values) {
+             if (values.size() != 8)
+               throw py::value_error("Poly: 8 coefficients");
+             P::Poly p;
+             std::copy(values.begin(), values.end(), p.values.begin());
+             return p;
+           }),
+           py::arg("values") = std::vector<double>(8, 0.0))
+      .def_property_readonly("values", [](const P::Poly& p) {
+        return std::vector<double>(p.values.begin(), p.values.end());
+      });
+  poly4d
+      .def(py::init([](double duration, std::optional<P::Poly> x,
+                       std::optional<P::Poly> y, std::optional<P::Poly> z,
+                       std::optional<P::Poly> yaw) {
+             P p;
+             p.duration = duration;
+             p.x = x.value_or(P::Poly{});
+             p.y = y.value_or(P::Poly{});
+             p.z = z.value_or(P::Poly{});
+             p.yaw = yaw.value_or(P::Poly{});
+             return p;
+           }),
+           py::arg("duration"), py::arg("x") = py::none(),
+           py::arg("y") = py::none(), py::arg("z") = py::none(),
+           py::arg("yaw") = py::none())
+      .def_readwrite("duration", &P::duration)
+      .def_readwrite("x", &P::x)
+      .def_readwrite("y", &P::y)
+      .def_readwrite("z", &P::z)
+      .def_readwrite("yaw", &P::yaw);
+  py::bind_vector<std::vector<P>>(m, "Poly4DList");
+  using T = cf::cflib::TrajectoryMemory;
+  py::class_<T>(m, "TrajectoryMemory",
+                "cflib TrajectoryMemory (cf.mem.get_mems(TYPE_TRAJ)[0])")
+      .def_property(
+          "trajectory", [](T& t) -> std::vector<P>& { return t.trajectory; },
+          [](T& t, const py::iterable& pieces) {
+            std::vector<P> v;
+            for (py::handle h : pieces) v.push_back(h.cast<P>());
+            t.trajectory = std::move(v);
+          },
+          py::return_value_policy::reference_internal)
+      .def("write_data_sync", &T::write_data_sync, py::arg("start_addr") = 0);
   py::class_<CrazyflieRef>(m, "Crazyflie",
                            "one drone: cflib's commanders and its firmware")
       .def_property_readonly(
@@ -235,6 +294,12 @@ void BindCflib(py::module_& m) {
       .def_property_readonly(
           "high_level_commander",
           [](CrazyflieRef& r) -> H& { return r.cf->high_level_commander; },
+          py::return_value_policy::reference_internal)
+      .def_property_readonly(
+          "trajectory_memory",
+          [](CrazyflieRef& r) -> cf::cflib::TrajectoryMemory& {
+            return r.cf->trajectory_memory;
+          },
           py::return_value_policy::reference_internal)
       .def_property_readonly("estimate",
                              [](CrazyflieRef& r) {

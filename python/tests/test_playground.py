@@ -85,6 +85,31 @@ def test_notify_setpoint_stop_hands_back_to_the_high_level_commander():
     assert s.positions()[0] == pytest.approx([0.0, 0.0, 0.5], abs=0.02)
 
 
+def test_uploaded_trajectory_as_cflib_uploads_it():
+    s = pg.Swarm(n=1)
+    cf = s.crazyflie(0)
+    mem = cf.trajectory_memory
+    mem.trajectory = []
+    # x = 0.2 t^2 - (0.2 / 3) t^3 over 2 s: from rest to 0.2667 m at rest
+    mem.trajectory.append(pg.Poly4D(
+        2.0, pg.Poly4D.Poly([0, 0, 0.2, -0.2 / 3, 0, 0, 0, 0])))
+    assert len(mem.trajectory) == 1
+    assert mem.write_data_sync()
+    cf.high_level_commander.define_trajectory(3, 0, len(mem.trajectory))
+    cf.high_level_commander.takeoff(0.6, 1.5)
+    s.run_for(2.5)
+    start = np.array(cf.setpoint_position)
+    cf.high_level_commander.start_trajectory(3, 1.0, relative_position=True)
+    s.run_for(1.0 + 0.01)  # 10 ms radio slot; the set-point is 100 Hz
+    t = 1.0
+    assert cf.setpoint_position[0] - start[0] == pytest.approx(
+        0.2 * t**2 - 0.2 / 3 * t**3, abs=2e-3)
+    s.run_for(2.0)
+    assert cf.setpoint_position[0] - start[0] == pytest.approx(
+        0.8 - 1.6 / 3, abs=1e-6)
+    assert s.positions()[0, 0] - start[0] == pytest.approx(0.2667, abs=0.02)
+
+
 def _rollout(seed):
     s = pg.Swarm(n=3, seed=seed)
     for i in range(3):

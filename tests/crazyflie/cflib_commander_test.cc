@@ -242,3 +242,72 @@ TEST(FirmwareCommander, GroupMasksSelectWhoFlies) {
 
 }  // namespace
 }  // namespace pg::cf
+
+namespace pg::cf {
+namespace {
+
+// A circle of radius r and period T (x = r cos, y = r sin of 2 pi t / T,
+// z = 0, yaw = 0) as pieces of 1 s: each the degree-7 Taylor polynomial at
+// the piece's start (error < (2 pi / T)^8 r / 8! per piece: 3e-6 m here).
+std::vector<cflib::Poly4D> Circle(double r, double period, int pieces) {
+  const double w = 2.0 * std::numbers::pi / period;
+  std::vector<cflib::Poly4D> out;
+  for (int k = 0; k < pieces; ++k) {
+    cflib::Poly4D p;
+    p.duration = 1.0;
+    double fact = 1.0, wn = 1.0;
+    for (int n = 0; n < 8; ++n) {
+      if (n > 0) fact *= n;
+      const double phase = w * k + n * std::numbers::pi / 2;  // d^n/dt^n
+      p.x.values[n] = r * wn * std::cos(phase) / fact;
+      p.y.values[n] = r * wn * std::sin(phase) / fact;
+      wn *= w;
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+TEST(CflibTrajectory, UploadedPiecesFlyScaledAndShiftedLikeTheFirmware) {
+  Commander link;
+  cflib::Crazyflie cf(link);
+  cf.trajectory_memory.trajectory = Circle(0.3, 8.0, 4);
+  ASSERT_TRUE(cf.trajectory_memory.write_data_sync());
+  cf.high_level_commander.define_trajectory(1, 0, 4);
+  State st;
+  st.position = {1.0, 2.0, 0.5};
+  Ticks(link, 0, 99, st);  // the idle planner learns the position
+  cf.high_level_commander.takeoff(0.5, 1.0);  // straight up: in place
+  Ticks(link, 100, 1099, st);
+  cf.high_level_commander.start_trajectory(1, 2.0, true);  // 2x slower
+  // sent in the 10 ms slot at tick 1100, so t_begin = 1.100 s
+  Setpoint sp;
+  for (long k = 1100; k <= 1100 + 4000; ++k) {
+    sp = link.Update(k * 0.001, st);
+    if ((k - 1100) % 500 == 9) {  // a high-level tick, every 0.5 s
+      const double t = (k - 1100) * 0.001;
+      // relative: the circle's start (0.3, 0) moved to (1, 2); time / 2
+      const double a = 2.0 * std::numbers::pi / 8.0 * (t / 2.0);
+      EXPECT_NEAR(sp.position[0], 1.0 + 0.3 * std::cos(a) - 0.3, 1e-5) << t;
+      EXPECT_NEAR(sp.position[1], 2.0 + 0.3 * std::sin(a), 1e-5) << t;
+      EXPECT_NEAR(sp.velocity[1],
+                  0.3 * 2.0 * std::numbers::pi / 16.0 * std::cos(a), 1e-5);
+    }
+  }
+  // after the end (8 s at half speed): the end point, at rest
+  sp = Ticks(link, 5101, 9109, st);
+  EXPECT_NEAR(sp.position[0], 1.0 + 0.3 * std::cos(std::numbers::pi) - 0.3,
+              1e-5);
+  EXPECT_EQ(sp.velocity[0], 0.0);
+  // what does not fit the 4096-byte memory is refused (31 pieces do)
+  cf.trajectory_memory.trajectory = Circle(0.3, 8.0, 32);
+  EXPECT_FALSE(cf.trajectory_memory.write_data_sync());
+  cf.trajectory_memory.trajectory = Circle(0.3, 8.0, 31);
+  EXPECT_TRUE(cf.trajectory_memory.write_data_sync());
+  EXPECT_THROW(
+      cf.high_level_commander.start_trajectory(1, 1.0, false, false, true),
+      std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pg::cf

@@ -228,6 +228,76 @@ TEST(CflibFlight, HighLevelSquareFollowsThePlannedPath) {
   EXPECT_TRUE(fw.commander().firmware_commander().planner_idle());
 }
 
+// examples/autonomy/autonomous_sequence_high_level.py with a trajectory of
+// our own (a 0.5 m circle in 8 s, four Poly4D pieces: the degree-7 Taylor
+// polynomials of cos and sin at each piece's start) instead of figure8:
+// upload_trajectory, then run_sequence without relative yaw.
+TEST(CflibFlight, UploadedTrajectoryIsFlownRelativeToTheTakeoffPoint) {
+  Flight f;
+  auto& cf = *f.cf;
+  const auto& fw = f.swarm->firmware(0);
+  // upload_trajectory(cf, trajectory_id, trajectory)
+  const int trajectory_id = 1;
+  const double r = 0.5, w = 2.0 * 3.14159265358979323846 / 8.0;
+  cf.trajectory_memory.trajectory.clear();
+  double total_duration = 0;
+  for (int k = 0; k < 8; ++k) {
+    cflib::Poly4D p;
+    p.duration = 1.0;
+    double fact = 1.0, wn = 1.0;
+    for (int n = 0; n < 8; ++n) {
+      if (n > 0) fact *= n;
+      const double phase = w * k + n * 3.14159265358979323846 / 2;
+      p.x.values[n] = r * wn * std::cos(phase) / fact;
+      p.y.values[n] = r * wn * std::sin(phase) / fact;
+      wn *= w;
+    }
+    cf.trajectory_memory.trajectory.push_back(p);
+    total_duration += p.duration;
+  }
+  ASSERT_TRUE(cf.trajectory_memory.write_data_sync());
+  cf.high_level_commander.define_trajectory(
+      trajectory_id, 0,
+      static_cast<int>(cf.trajectory_memory.trajectory.size()));
+  // run_sequence(cf, trajectory_id, duration, relative_yaw=False)
+  PositionLoopModel model;
+  double worst = 0, radius_min = 1e9, radius_max = 0;
+  auto sleep = [&](double s, bool on_circle) {
+    for (long k = std::lround(s / 0.01); k > 0; --k) {
+      f.sleep(0.01);
+      model.Step(fw.setpoint().position);
+      worst = std::max(worst, Dist(f.pos(), model.p));
+      if (on_circle) {
+        const double d = std::hypot(f.pos()[0] + r, f.pos()[1]);
+        radius_min = std::min(radius_min, d);
+        radius_max = std::max(radius_max, d);
+      }
+    }
+  };
+  f.sleep(1.0);  // arming
+  cf.high_level_commander.takeoff(1.0, 2.0,
+                                  cflib::HighLevelCommander::ALL_GROUPS, 0.0);
+  model.Reset(f.pos(), {0, 0, 0});
+  sleep(3.0, false);
+  cf.high_level_commander.start_trajectory(trajectory_id, 1.0, true, false);
+  sleep(1.0, false);  // the first second: the loop's lag builds up
+  sleep(total_duration - 1.0, true);
+  // the path within 5 cm of the loop model (measured 2.0 cm); the radius
+  // flown about the shifted centre between what a P loop alone would fly,
+  // r / sqrt(1 + (w / kp)^2) = 0.465 m, and r plus the 2 cm the model
+  // misses (measured 0.494-0.504 m: the velocity integrators make up most
+  // of the P loop's lag)
+  EXPECT_LT(worst, 0.05);
+  EXPECT_GT(radius_min, 0.46);
+  EXPECT_LT(radius_max, 0.52);
+  cf.high_level_commander.land(0.0, 2.0);
+  sleep(2.0, false);
+  cf.high_level_commander.stop();
+  f.sleep(0.5);
+  EXPECT_EQ(f.pwm()[0], 0.0);
+  EXPECT_NEAR(f.pos()[2], kRestHeight, 0.005);
+}
+
 // Positive pitch in send_setpoint accelerates +x and positive yaw rate
 // turns clockwise, as on the real Crazyflie; the firmware-sign API
 // (cf::Commander) does the opposite.
