@@ -34,8 +34,22 @@ set_target_properties(playground_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(playground_pic PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(playground_pic PUBLIC mujoco::mujoco Eigen3::Eigen
                       Threads::Threads)
-target_compile_definitions(playground_pic PRIVATE
-                           PG_MJCF_DIR="${PG_MJCF_DIR}")
+# what the libraries give their own copies: their interface and the
+# per-file definitions set in their folders (e.g. model.cc's model folder)
+foreach(lib pg_sim pg_linsys pg_controllers)
+  target_compile_definitions(playground_pic PRIVATE
+    $<TARGET_PROPERTY:${lib},INTERFACE_COMPILE_DEFINITIONS>)
+  target_include_directories(playground_pic PRIVATE
+    $<TARGET_PROPERTY:${lib},INTERFACE_INCLUDE_DIRECTORIES>)
+endforeach()
+foreach(src ${PG_CORE_SOURCES} ${PG_CONTROLLER_SOURCES})
+  foreach(dir ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/controllers)
+    get_source_file_property(defs ${src} DIRECTORY ${dir} COMPILE_DEFINITIONS)
+    if(defs)
+      set_property(SOURCE ${src} APPEND PROPERTY COMPILE_DEFINITIONS ${defs})
+    endif()
+  endforeach()
+endforeach()
 
 set(PG_PY_DIR ${CMAKE_BINARY_DIR}/python/playground)
 pybind11_add_module(playground_core MODULE
