@@ -3,9 +3,9 @@
 // drone taking off with cflib's high-level commander, stepped `steps` times
 // in a plain C++ loop. Prints the steps per second of process CPU time.
 //   bench_python_loop N_DRONES STEPS
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <memory>
 #include <vector>
 

@@ -54,6 +54,7 @@ endforeach()
 set(PG_PY_DIR ${CMAKE_BINARY_DIR}/python/playground)
 pybind11_add_module(playground_core MODULE
   ${CMAKE_CURRENT_SOURCE_DIR}/src/module.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/bind_cflib.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/handles.cc)
 target_link_libraries(playground_core PRIVATE playground_pic)
 target_compile_options(playground_core PRIVATE ${PG_WARNINGS})
