@@ -27,3 +27,7 @@ echo "== memory of every experiment at two run lengths"
 for extra in build/bench/bench_tracker; do
   if [ -x "$extra" ]; then echo "== $(basename "$extra")"; "$extra"; fi
 done
+if [ -f build/python/playground/__init__.py ]; then
+  echo "== Python bindings: steps/s through Python vs the C++ loop"
+  PYTHONPATH=build/python /usr/bin/python3 bench/bench_python.py
+fi
