@@ -73,3 +73,5 @@ if(PG_BUILD_BENCH)
 endif()
 # install(), the exported MujocoPlayground package and its ALIAS targets
 include(cmake/package.cmake)
+# Python bindings (skipped without pybind11)
+add_subdirectory(python)
