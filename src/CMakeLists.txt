@@ -10,6 +10,7 @@
 #   pg_linsys  linear systems                                   Eigen
 #   pg_opt     PSO, genetic algorithm, parallel rollouts        Eigen, threads
 #   pg_fit     residuals, estimation, noise                     pg_sim, Ceres
+#   pg_lmi     LMI blocks solved with SDPA, checked after       Eigen, SDPA
 #   pg_run     the run loop: time, Ctrl-C, logs, video          pg_sim, pg_io, pg_render
 #   pg_sweep   sweep specs, plans, local/Slurm engine, summary  pg_io
 #              (pg_sweep_mpi: the MPI backend, when OpenMPI is found)
@@ -36,6 +37,14 @@ target_include_directories(pg_render SYSTEM PUBLIC ${OSMESA_INCLUDE_DIRS}
 pg_module(linsys Eigen3::Eigen)
 pg_module(opt Eigen3::Eigen Threads::Threads)
 pg_module(fit pg_sim Ceres::ceres Eigen3::Eigen)
+# SDPA (libsdpa-dev) is a static library over MUMPS (sequential), LAPACK, BLAS
+find_library(PG_SDPA_LIB sdpa REQUIRED)
+find_library(PG_DMUMPS_LIB dmumps_seq REQUIRED)
+find_library(PG_MUMPS_COMMON_LIB mumps_common_seq REQUIRED)
+find_library(PG_PORD_LIB pord_seq REQUIRED)
+find_package(LAPACK REQUIRED)
+pg_module(lmi Eigen3::Eigen ${PG_SDPA_LIB} ${PG_DMUMPS_LIB}
+          ${PG_MUMPS_COMMON_LIB} ${PG_PORD_LIB} ${LAPACK_LIBRARIES} gfortran)
 pg_module(run pg_sim pg_io pg_render)
 pg_module(sweep pg_io)
 find_package(MPI COMPONENTS C QUIET)
@@ -50,4 +59,4 @@ endif()
 
 add_library(pg_core INTERFACE)
 target_link_libraries(pg_core INTERFACE pg_sim pg_io pg_render pg_linsys
-                      pg_fit pg_run pg_opt)
+                      pg_fit pg_run pg_opt pg_lmi)
