@@ -7,6 +7,8 @@ list(APPEND PG_CONTROLLER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/joint_controller.cc
   ${CMAKE_CURRENT_LIST_DIR}/kinematics.cc
   ${CMAKE_CURRENT_LIST_DIR}/lpv_model.cc
+  ${CMAKE_CURRENT_LIST_DIR}/lpv_pca.cc
+  ${CMAKE_CURRENT_LIST_DIR}/lpv_synthesis.cc
   ${CMAKE_CURRENT_LIST_DIR}/pd_controller.cc
   ${CMAKE_CURRENT_LIST_DIR}/reference.cc
   ${CMAKE_CURRENT_LIST_DIR}/tracking_metrics.cc)

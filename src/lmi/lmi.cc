@@ -105,10 +105,12 @@ SolveResult LmiProblem::Solve(const SolveOptions& o) const {
   const auto t0 = std::chrono::steady_clock::now();
   SDPA p;
   p.setDisplay(o.verbose ? stdout : nullptr);
-  p.setParameterType(SDPA::PARAMETER_DEFAULT);
+  p.setParameterType(o.stable ? SDPA::PARAMETER_STABLE_BUT_SLOW
+                              : SDPA::PARAMETER_DEFAULT);
   p.setParameterMaxIteration(o.max_iterations);
   p.setParameterEpsilonStar(o.epsilon);
   p.setParameterEpsilonDash(o.epsilon);
+  p.setParameterLambdaStar(o.lambda_star);
   p.setNumThreads(1);
   p.inputConstraintNumber(num_vars_);
   p.inputBlockNumber(static_cast<int>(blocks_.size()));

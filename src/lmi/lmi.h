@@ -65,6 +65,9 @@ struct SolveOptions {
   double epsilon = 1e-7;  // SDPA's epsilonStar / epsilonDash
   int max_iterations = 200;
   bool verbose = false;
+  bool stable = false;
+  double lambda_star = 100;  // SDPA's initial point scale       // SDPA's
+                             // PARAMETER_STABLE_BUT_SLOW
 };
 
 struct SolveResult {
