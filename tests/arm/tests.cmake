@@ -9,4 +9,5 @@ pg_add_test(arm_test
 # seed 004's LPV design: model, PCA, LMIs, controller
 pg_add_test(lpv_test
   ${CMAKE_CURRENT_LIST_DIR}/lpv_model_test.cc
-  ${CMAKE_CURRENT_LIST_DIR}/lpv_synthesis_test.cc)
+  ${CMAKE_CURRENT_LIST_DIR}/lpv_synthesis_test.cc
+  ${CMAKE_CURRENT_LIST_DIR}/lpv_controller_test.cc)
