@@ -14,3 +14,4 @@ set(PG_EXPERIMENTS ${experiments} CACHE INTERNAL "registered experiments")
 # tools beside the experiments: no run folder, so no smoke.<name> test
 include(cf_firmware_replay/tool.cmake)
 include(sweep/tool.cmake)
+include(arm_lpv/tool.cmake)

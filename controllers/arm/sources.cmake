@@ -6,6 +6,7 @@ list(APPEND PG_CONTROLLER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/hit_planner.cc
   ${CMAKE_CURRENT_LIST_DIR}/joint_controller.cc
   ${CMAKE_CURRENT_LIST_DIR}/kinematics.cc
+  ${CMAKE_CURRENT_LIST_DIR}/lpv_checks.cc
   ${CMAKE_CURRENT_LIST_DIR}/lpv_controller.cc
   ${CMAKE_CURRENT_LIST_DIR}/lpv_eval.cc
   ${CMAKE_CURRENT_LIST_DIR}/lpv_model.cc

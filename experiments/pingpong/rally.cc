@@ -6,6 +6,7 @@
 
 #include "cameras/image_effects.h"
 #include "controllers/arm/computed_torque.h"
+#include "controllers/arm/lpv_controller.h"
 #include "controllers/arm/pd_controller.h"
 #include "controllers/ball/ball_aerodynamics.h"
 #include "src/render/frames.h"
@@ -43,8 +44,14 @@ bool Touching(const mjData* d, int g1, int g2) {
 }
 
 std::shared_ptr<arm::JointController> MakeController(
-    const std::string& design, std::shared_ptr<const arm::JointReference> r) {
+    const std::string& design, std::shared_ptr<const arm::JointReference> r,
+    const mjModel* m) {
   if (design == "ct") return std::make_shared<arm::ComputedTorque>(r);
+  if (design == "lpv") {
+    // one synthesis per process (every throw loads the same arm)
+    static const auto lpv = arm::DesignForModel(m);
+    return std::make_shared<arm::LpvController>(r, lpv);
+  }
   return std::make_shared<arm::ManufacturerPd>(r);
 }
 
@@ -249,7 +256,7 @@ void ThrowRunner::Launch() {
   const arm::ArmVector q_ready = arm_.Position(d);
   r_.kind = rig_.Classify(spec_, &r_.reach_error);
   controller_ = MakeController(
-      s_.design, std::make_shared<arm::ConstantReference>(q_ready));
+      s_.design, std::make_shared<arm::ConstantReference>(q_ready), m_);
   sim_.AddController(controller_);
   sim_.AddForceModel(std::make_shared<BallAerodynamics>("ball", spec_.aero));
   sim_.Start();
@@ -432,7 +439,10 @@ void ThrowRunner::Plan(double t, size_t next) {
 void ThrowRunner::Video(Simulation& sim) {
   char line[160];
   std::snprintf(line, sizeof(line), "throw %d  %s  detections %d/%d  %s",
-                spec_.index, s_.design == "ct" ? "computed torque" : "PD",
+                spec_.index,
+                s_.design == "ct"    ? "computed torque"
+                : s_.design == "lpv" ? "LPV"
+                                     : "PD",
                 r_.detections, r_.frames_in_view,
                 r_.hit ? "HIT" : (r_.planning.empty() ? "tracking" : "moving"));
   video_->Observe(t_offset_ + sim.time(), *rig_.renderer_, m_, sim.data(),

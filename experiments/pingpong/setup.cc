@@ -127,8 +127,9 @@ ParamBinding<PingpongSetup> PingpongParams() {
          "paddle arrives this early");
   b.Bind("plan.exact_ends", &S::exact_ends,
          "sigmoid reaches its goal exactly at t_end");
-  b.Bind("control.design", &S::design, {"pd", "ct"},
-         "joint controller: manufacturer's PD or computed torque");
+  b.Bind("control.design", &S::design, {"pd", "ct", "lpv"},
+         "joint controller: manufacturer's PD, computed torque or the "
+         "gain-scheduled LPV design (docs/LPV.md)");
   b.Include(&S::log, LogParamBlock());
   b.Include(&S::debug, DebugParamBlock());
   return b;

@@ -81,6 +81,7 @@ struct PingpongSetup {
   bool exact_ends = true;         // sigmoid hits the goal at t_end exactly
   // control
   std::string design = "pd";  // pd (manufacturer's) | ct (computed torque)
+                              // | lpv (gain-scheduled, docs/LPV.md)
   LogParams log{4};           // arm log every n-th physics step
   // debug.nan_at_s: declared here, honoured by every Simulation through
   // the common switch (src/sim/fault_injection.h)

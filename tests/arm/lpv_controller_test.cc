@@ -6,6 +6,7 @@
 
 #include <cstdio>
 
+#include "controllers/arm/lpv_checks.h"
 #include "controllers/arm/lpv_eval.h"
 #include "src/sim/simulation.h"
 #include "tests/arm/arm_test_util.h"
@@ -65,6 +66,13 @@ TEST(LpvController, BeatsThePdOnTheSeedsMotionByTheSeedsRatio) {
   // the seed: LPV 1.416 / PD 2.112 = 0.670
   EXPECT_LT(lpv.rmse.Combined(3), 0.67 * pd.rmse.Combined(3));
   EXPECT_EQ(lpv.saturated_ticks, 0);
+  // frozen closed loops of the full model along the recorded motion
+  ASSERT_GT(lpv.rho.size(), 100u);
+  for (const Vector5& rho : lpv.rho) {
+    EXPECT_LT(ClosedLoopPoles(*design, AffineParameters(design->constants, rho))
+                  .max_real,
+              0.0);
+  }
 }
 
 }  // namespace

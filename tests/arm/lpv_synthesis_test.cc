@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "controllers/arm/lpv_checks.h"
 #include "src/lmi/lmi.h"
 #include "tests/arm/arm_test_util.h"
 
@@ -118,6 +119,17 @@ TEST(LpvSynthesis, PolytopicDesignHoldsItsLmisAndStabilisesTheFullModel) {
   }
   EXPECT_LT(worst_re, 0.0);
   EXPECT_LT(worst_abs, d.options.pole_radius * 1.5);
+  // the bounded real lemma holds at the vertices: the frozen L2 gain of
+  // the reduced model there (sampled, so a lower bound of the H-infinity
+  // norm) is below gamma
+  const auto w = LogFrequencies(0.01, 1e4, 60);
+  for (int v = 0; v < 2; ++v) {
+    Eigen::VectorXd phi(1);
+    phi[0] = v ? d.pca.phi_max[0] : d.pca.phi_min[0];
+    for (double s : SigmaMax(d, d.pca.ThetaHat(phi), w)) {
+      EXPECT_LT(s, d.gamma);
+    }
+  }
 }
 
 }  // namespace
