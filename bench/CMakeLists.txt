@@ -16,6 +16,7 @@ include(vision.cmake OPTIONAL)
 pg_add_bench(bench_hunt hunt_bench.cc)
 target_link_libraries(bench_hunt PRIVATE pg_hunt)
 pg_add_bench(bench_opt opt_bench.cc)
+pg_add_bench(bench_lpv lpv_bench.cc)
 pg_add_bench(bench_formation formation_bench.cc)
 target_link_libraries(bench_formation PRIVATE pg_formation)
 # peak RSS of every experiment at two run lengths (a driver, not a

@@ -7,6 +7,7 @@
 #include "cameras/image_effects.h"
 #include "controllers/arm/computed_torque.h"
 #include "controllers/arm/lpv_controller.h"
+#include "controllers/arm/lpv_eval.h"
 #include "controllers/arm/pd_controller.h"
 #include "controllers/ball/ball_aerodynamics.h"
 #include "src/render/frames.h"
@@ -44,12 +45,12 @@ bool Touching(const mjData* d, int g1, int g2) {
 }
 
 std::shared_ptr<arm::JointController> MakeController(
-    const std::string& design, std::shared_ptr<const arm::JointReference> r,
-    const mjModel* m) {
+    const std::string& design, std::shared_ptr<const arm::JointReference> r) {
   if (design == "ct") return std::make_shared<arm::ComputedTorque>(r);
   if (design == "lpv") {
-    // one synthesis per process (every throw loads the same arm)
-    static const auto lpv = arm::DesignForModel(m);
+    // one synthesis per process, on the MJCF arm (not a perturbed one)
+    static const auto lpv =
+        arm::DesignForModel(LoadModelFile(MjcfPath("pingpong_arm.xml")).get());
     return std::make_shared<arm::LpvController>(r, lpv);
   }
   return std::make_shared<arm::ManufacturerPd>(r);
@@ -77,7 +78,11 @@ PingpongRig::PingpongRig(const PingpongSetup& setup, GlBackend backend,
                          int render_w, int render_h, bool shadows)
     : setup_(setup),
       model_([&] {
-        auto m = CopyModel(LoadModelFile(MjcfPath("pingpong_arm.xml")).get());
+        const ModelPtr file = LoadModelFile(MjcfPath("pingpong_arm.xml"));
+        auto m =
+            CopyModel(arm::PerturbedArm(file.get(), setup.forearm_mass_factor,
+                                        setup.friction_factor)
+                          .get());
         m->opt.timestep = setup.sim.timestep_s;
         return ModelPtr(m);
       }()),
@@ -256,7 +261,7 @@ void ThrowRunner::Launch() {
   const arm::ArmVector q_ready = arm_.Position(d);
   r_.kind = rig_.Classify(spec_, &r_.reach_error);
   controller_ = MakeController(
-      s_.design, std::make_shared<arm::ConstantReference>(q_ready), m_);
+      s_.design, std::make_shared<arm::ConstantReference>(q_ready));
   sim_.AddController(controller_);
   sim_.AddForceModel(std::make_shared<BallAerodynamics>("ball", spec_.aero));
   sim_.Start();

@@ -127,6 +127,10 @@ ParamBinding<PingpongSetup> PingpongParams() {
          "paddle arrives this early");
   b.Bind("plan.exact_ends", &S::exact_ends,
          "sigmoid reaches its goal exactly at t_end");
+  b.Bind("arm.forearm_mass_factor", &S::forearm_mass_factor, "", {0.5, 3.0},
+         "simulated forearm (link4 and beyond) mass and inertia factor");
+  b.Bind("arm.friction_factor", &S::friction_factor, "", {0.0, 10.0},
+         "simulated joint dry friction factor");
   b.Bind("control.design", &S::design, {"pd", "ct", "lpv"},
          "joint controller: manufacturer's PD, computed torque or the "
          "gain-scheduled LPV design (docs/LPV.md)");

@@ -80,6 +80,9 @@ struct PingpongSetup {
   double arrive_early = 0.03;     // s, the paddle arrives this much early
   bool exact_ends = true;         // sigmoid hits the goal at t_end exactly
   // control
+  // the simulated arm off its MJCF (robustness): forearm and beyond this
+  // much heavier, joint dry friction times this (the designs keep theirs)
+  double forearm_mass_factor = 1.0, friction_factor = 1.0;
   std::string design = "pd";  // pd (manufacturer's) | ct (computed torque)
                               // | lpv (gain-scheduled, docs/LPV.md)
   LogParams log{4};           // arm log every n-th physics step
