@@ -44,7 +44,7 @@ find_library(PG_MUMPS_COMMON_LIB mumps_common_seq REQUIRED)
 find_library(PG_PORD_LIB pord_seq REQUIRED)
 find_package(LAPACK REQUIRED)
 pg_module(lmi Eigen3::Eigen ${PG_SDPA_LIB} ${PG_DMUMPS_LIB}
-          ${PG_MUMPS_COMMON_LIB} ${PG_PORD_LIB} ${LAPACK_LIBRARIES} gfortran)
+          ${PG_MUMPS_COMMON_LIB} ${PG_PORD_LIB} ${LAPACK_LIBRARIES})
 pg_module(run pg_sim pg_io pg_render)
 pg_module(sweep pg_io)
 find_package(MPI COMPONENTS C QUIET)
