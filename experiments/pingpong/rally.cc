@@ -6,6 +6,8 @@
 
 #include "cameras/image_effects.h"
 #include "controllers/arm/computed_torque.h"
+#include "controllers/arm/lpv_controller.h"
+#include "controllers/arm/lpv_eval.h"
 #include "controllers/arm/pd_controller.h"
 #include "controllers/ball/ball_aerodynamics.h"
 #include "src/render/frames.h"
@@ -45,6 +47,12 @@ bool Touching(const mjData* d, int g1, int g2) {
 std::shared_ptr<arm::JointController> MakeController(
     const std::string& design, std::shared_ptr<const arm::JointReference> r) {
   if (design == "ct") return std::make_shared<arm::ComputedTorque>(r);
+  if (design == "lpv") {
+    // one synthesis per process, on the MJCF arm (not a perturbed one)
+    static const auto lpv =
+        arm::DesignForModel(LoadModelFile(MjcfPath("pingpong_arm.xml")).get());
+    return std::make_shared<arm::LpvController>(r, lpv);
+  }
   return std::make_shared<arm::ManufacturerPd>(r);
 }
 
@@ -70,7 +78,11 @@ PingpongRig::PingpongRig(const PingpongSetup& setup, GlBackend backend,
                          int render_w, int render_h, bool shadows)
     : setup_(setup),
       model_([&] {
-        auto m = CopyModel(LoadModelFile(MjcfPath("pingpong_arm.xml")).get());
+        const ModelPtr file = LoadModelFile(MjcfPath("pingpong_arm.xml"));
+        auto m =
+            CopyModel(arm::PerturbedArm(file.get(), setup.forearm_mass_factor,
+                                        setup.friction_factor)
+                          .get());
         m->opt.timestep = setup.sim.timestep_s;
         return ModelPtr(m);
       }()),
@@ -432,7 +444,10 @@ void ThrowRunner::Plan(double t, size_t next) {
 void ThrowRunner::Video(Simulation& sim) {
   char line[160];
   std::snprintf(line, sizeof(line), "throw %d  %s  detections %d/%d  %s",
-                spec_.index, s_.design == "ct" ? "computed torque" : "PD",
+                spec_.index,
+                s_.design == "ct"    ? "computed torque"
+                : s_.design == "lpv" ? "LPV"
+                                     : "PD",
                 r_.detections, r_.frames_in_view,
                 r_.hit ? "HIT" : (r_.planning.empty() ? "tracking" : "moving"));
   video_->Observe(t_offset_ + sim.time(), *rig_.renderer_, m_, sim.data(),
