@@ -2,13 +2,13 @@
 # MujocoPlayground::<name> either way:
 #   find_package(MujocoPlayground)   against an install (cmake --install)
 #   add_subdirectory(<this folder>)  from a source tree (ALIAS targets)
-# Targets: sim io render linsys opt fit run sweep, core (all of src/ but
+# Targets: sim io render linsys opt lmi fit run sweep, core (all of src/ but
 # sweep), controllers, cameras; each is the pg_<name> library of this build.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(pg_package MujocoPlayground)
-set(pg_libraries pg_sim pg_io pg_render pg_linsys pg_opt pg_fit pg_run
+set(pg_libraries pg_sim pg_io pg_render pg_linsys pg_opt pg_lmi pg_fit pg_run
     pg_sweep pg_core pg_controllers pg_cameras)
 foreach(lib ${pg_libraries})
   string(REGEX REPLACE "^pg_" "" short ${lib})
