@@ -68,6 +68,23 @@ def test_positive_pitch_accelerates_forward_and_yawrate_turns_clockwise():
         cf.commander.send_setpoint(0, 0, 0, 70000)
 
 
+def test_hover_setpoint_flies_body_frame_velocities():
+    # facing +y (yaw 90 deg): body-frame vx is world +y
+    s = pg.Swarm(drones=[(0.0, 0.0, REST, 90.0)])
+    cf = s.crazyflie(0)
+    cf.high_level_commander.takeoff(0.5, 1.5, yaw=None)  # keep the heading
+    s.run_for(2.5)
+    p0 = s.positions()[0].copy()
+    for _ in range(20):  # 2 s at 10 Hz, as cflib's loops send
+        cf.commander.send_hover_setpoint(0.3, 0.0, 0.0, 0.5)
+        s.run_for(0.1)
+    d = s.positions()[0] - p0
+    # 0.3 m/s for 2 s less the velocity loop's rise: most of 0.6 m in +y
+    assert 0.4 < d[1] < 0.65
+    assert abs(d[0]) < 0.05
+    assert cf.estimate["yaw_deg"] == pytest.approx(90.0, abs=2.0)
+
+
 def test_notify_setpoint_stop_hands_back_to_the_high_level_commander():
     s = pg.Swarm(n=1)
     cf = s.crazyflie(0)
