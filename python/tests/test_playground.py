@@ -200,3 +200,12 @@ def test_bad_arguments_name_what_is_wrong():
         s.crazyflie(1)
     with pytest.raises(ValueError, match="group_mask"):
         s.crazyflie(0).high_level_commander.takeoff(1.0, 2.0, group_mask=300)
+
+
+def test_a_diverging_step_raises_divergence_error():
+    s = pg.Swarm(n=1)
+    s.step(1)
+    s.qvel[2] = math.inf  # through the view, into MuJoCo's state
+    with pytest.raises(pg.DivergenceError):
+        s.step(10)
+    assert issubclass(pg.DivergenceError, RuntimeError)
