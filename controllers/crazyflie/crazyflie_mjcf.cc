@@ -229,8 +229,12 @@ std::string CrazyflieMjcf(const SwarmConfig& cfg) {
   // drones. Beyond 22 drones: 20 rows per drone and 1000 for drone-drone
   // contacts (a full table is the fatal CNSTRFULL warning, never silent).
   const int n = static_cast<int>(drones.size());
-  x << "  <size nconmax=\"" << std::max(100, 12 * n + 20) << "\" njmax=\""
-    << std::max(500, std::min(60 * n + 100, 20 * n + 1000)) << "\"/>\n";
+  const int nconmax =
+      cfg.nconmax > 0 ? cfg.nconmax : std::max(100, 12 * n + 20);
+  const int njmax = cfg.njmax > 0
+                        ? cfg.njmax
+                        : std::max(500, std::min(60 * n + 100, 20 * n + 1000));
+  x << "  <size nconmax=\"" << nconmax << "\" njmax=\"" << njmax << "\"/>\n";
   x << "  <visual><global offwidth=\"1280\" offheight=\"720\"/></visual>\n";
   x << "  <asset>\n"
        "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" "

@@ -64,6 +64,10 @@ struct SwarmConfig {
   // MuJoCo 2.2.2 requires)
   std::string extra_actuator_xml;
   std::string model_name = "crazyflie_swarm";
+  // contact and constraint capacity (<size nconmax njmax>); 0: sized from
+  // the drone count
+  int nconmax = 0;
+  int njmax = 0;
   // the rest of the plant's physical parameters (defaults: params.h, which
   // give the model above byte for byte)
   // Ixx Iyy Izz Ixy Ixz Iyz about the centre of mass, body frame [kg m^2]

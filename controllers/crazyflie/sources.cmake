@@ -6,6 +6,7 @@ list(APPEND PG_CONTROLLER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/controller_pid.cc
   ${CMAKE_CURRENT_LIST_DIR}/crazyflie_mjcf.cc
   ${CMAKE_CURRENT_LIST_DIR}/downwash.cc
+  ${CMAKE_CURRENT_LIST_DIR}/engine_params.cc
   ${CMAKE_CURRENT_LIST_DIR}/estimator.cc
   ${CMAKE_CURRENT_LIST_DIR}/firmware.cc
   ${CMAKE_CURRENT_LIST_DIR}/flight_controller.cc
@@ -18,6 +19,7 @@ list(APPEND PG_CONTROLLER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/ndi_controller.cc
   ${CMAKE_CURRENT_LIST_DIR}/onboard_commander.cc
   ${CMAKE_CURRENT_LIST_DIR}/param_blocks.cc
+  ${CMAKE_CURRENT_LIST_DIR}/partitioned_swarm.cc
   ${CMAKE_CURRENT_LIST_DIR}/pid.cc
   ${CMAKE_CURRENT_LIST_DIR}/plant_io.cc
   ${CMAKE_CURRENT_LIST_DIR}/pwm_motors.cc

@@ -47,6 +47,10 @@ Swarm::Swarm(const SwarmSpec& spec)
       plant_(spec.plant) {
   SwarmConfig sc = spec.model;
   sc.drones = ResolveDrones(spec.model);
+  if (spec.engine == SwarmEngine::kPartitioned) {
+    BuildPartitioned(spec, sc);
+    return;
+  }
   if (plant_ == PlantKind::kLean) MakeLean(sc, spec.model.visuals);
   ModelPtr model = LoadModelString(CrazyflieMjcf(sc), spec.name);
   for (int i = 0; i < n_; ++i) {
@@ -58,6 +62,10 @@ Swarm::Swarm(const SwarmSpec& spec)
   sim_ = std::make_unique<Simulation>(std::move(model), spec.options);
   AttachPlant(spec);
   AttachAero(spec.aero);
+  MakeFirmware(spec);
+}
+
+void Swarm::MakeFirmware(const SwarmSpec& spec) {
   for (int i = 0; spec.with_firmware && i < n_; ++i) {
     FirmwareConfig fc = spec.firmware;
     fc.drone = i;
@@ -70,6 +78,36 @@ Swarm::Swarm(const SwarmSpec& spec)
     }
     firmware_.push_back(std::make_shared<CrazyflieFirmware>(fc));
   }
+}
+
+void Swarm::BuildPartitioned(const SwarmSpec& spec, SwarmConfig sc) {
+  if (plant_ != PlantKind::kLean) {
+    throw Error(spec.name + ": the partitioned engine needs the lean plant");
+  }
+  engine_ = std::make_shared<PartitionedEngine>(
+      sc, spec.aero, spec.partitioning, spec.options.check_divergence,
+      spec.name);
+  // the view: the whole swarm for scripts, metrics and the video, never
+  // stepped by MuJoCo (no contacts, a token constraint table)
+  MakeLean(sc, spec.model.visuals);
+  sc.explicit_contacts = false;
+  sc.nconmax = 1;
+  sc.njmax = 1;
+  std::shared_ptr<mjModel> view =
+      CopyModel(LoadModelString(CrazyflieMjcf(sc), spec.name).get());
+  view->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_CONSTRAINT;
+  for (int i = 0; i < n_; ++i) {
+    const int j =
+        RequireId(view.get(), mjOBJ_JOINT, DroneName(i) + "_root", spec.name);
+    qpos_.push_back(view->jnt_qposadr[j]);
+    qvel_.push_back(view->jnt_dofadr[j]);
+  }
+  sim_ = std::make_unique<Simulation>(std::move(view), spec.options);
+  sim_->SetStepper(engine_);
+  motors_ = engine_->motors();
+  imu_ = engine_->imu();
+  MakeFirmware(spec);
+  engine_->SetFirmware(firmware_);
 }
 
 void Swarm::AttachPlant(const SwarmSpec& spec) {
@@ -100,8 +138,14 @@ void Swarm::AttachAero(const AeroSwitches& aero) {
 }
 
 void Swarm::Start() {
+  if (!started_ && engine_ && !after_firmware_.empty()) {
+    throw Error("Swarm: controllers after the firmware need the single engine");
+  }
   if (!started_) {
-    for (auto& f : firmware_) sim_->AddController(f);
+    // the partitioned engine runs the firmware itself, in each partition
+    for (auto& f : firmware_) {
+      if (!engine_) sim_->AddController(f);
+    }
     for (auto& c : after_firmware_) sim_->AddController(c);
     started_ = true;
   }
@@ -135,6 +179,7 @@ std::array<double, 2> Swarm::RollPitch(int i) const {
 }
 
 int Swarm::DroneContacts() const {
+  if (engine_) return engine_->DroneContacts();
   return ContactsBetweenFreeBodies(sim_->model(), sim_->data());
 }
 

@@ -11,6 +11,13 @@
 //          cf::Accelerometers for the sensors, explicit contact pairs; 2.5x
 //          (1 drone) to 4.7x (64 drones) cheaper steps (docs/PERFORMANCE.md)
 // Visual geoms (SwarmConfig::visuals) only matter for rendering.
+//
+// Engines (SwarmSpec::engine):
+//   kSingle:      one MuJoCo world, one mjData stepped on one core (the
+//                 reference)
+//   kPartitioned: the lean plant split over several worlds stepped in
+//                 parallel, downwash and contacts across them as in one
+//                 world (partitioned_swarm.h; docs/PERFORMANCE.md)
 #ifndef CONTROLLERS_CRAZYFLIE_SWARM_BUILDER_H_
 #define CONTROLLERS_CRAZYFLIE_SWARM_BUILDER_H_
 
@@ -23,12 +30,14 @@
 #include "controllers/crazyflie/crazyflie_mjcf.h"
 #include "controllers/crazyflie/firmware.h"
 #include "controllers/crazyflie/param_blocks.h"
+#include "controllers/crazyflie/partitioned_swarm.h"
 #include "controllers/crazyflie/plant_io.h"
 #include "src/sim/simulation.h"
 
 namespace pg::cf {
 
 enum class PlantKind { kFull, kLean };
+enum class SwarmEngine { kSingle, kPartitioned };
 
 // Aerodynamic models (aero.h), attached in this order after the rotors:
 // AeroSwitches (param_blocks.h, the aero.* block) says which.
@@ -50,6 +59,9 @@ struct SwarmSpec {
   // (a one-drone experiment that draws them itself)
   bool stream_seeds = true;
   AeroSwitches aero;
+  // kPartitioned needs the lean plant and Euler or implicit
+  SwarmEngine engine = SwarmEngine::kSingle;
+  PartitionSettings partitioning;  // of kPartitioned
   SimulationOptions options;
   std::string name = "crazyflie_swarm";  // for error messages
 };
@@ -102,10 +114,14 @@ class Swarm {
   std::array<double, 2> RollPitch(int i) const;
   // drone-drone contacts in the current step
   int DroneContacts() const;
+  // the partitioned engine (null with kSingle)
+  const PartitionedEngine* engine() const { return engine_.get(); }
 
  private:
   void AttachPlant(const SwarmSpec& spec);
   void AttachAero(const AeroSwitches& aero);
+  void BuildPartitioned(const SwarmSpec& spec, SwarmConfig sc);
+  void MakeFirmware(const SwarmSpec& spec);
 
   int n_;
   PlantKind plant_;
@@ -114,6 +130,7 @@ class Swarm {
   std::shared_ptr<Imu> imu_;
   std::vector<std::shared_ptr<CrazyflieFirmware>> firmware_;
   std::vector<std::shared_ptr<Controller>> after_firmware_;
+  std::shared_ptr<PartitionedEngine> engine_;
   std::vector<int> qpos_, qvel_;
   bool started_ = false;
 };

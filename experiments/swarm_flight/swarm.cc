@@ -55,6 +55,7 @@ ParamBinding<SwarmSetup> SwarmParams() {
   b.Include(&S::positioning, cf::PositioningParamBlock());
   b.Include(&S::radio, RadioParams());
   b.Include(&S::aero, cf::AeroParamBlock());
+  b.Include(&S::engine, cf::EngineParamBlock());
   b.Include(&S::sim, SimParamBlock().Only({"sim.timestep_s"}));
   b.Renamed("swarm.mass", "crazyflie.mass_kg")
       .Renamed("formation.height", "formation.height_m")
@@ -94,6 +95,7 @@ SwarmFlight::SwarmFlight(const SwarmSetup& setup)
   spec.firmware.radio = setup.radio;
   spec.seed = setup.seed;
   spec.aero = setup.aero;
+  cf::ApplyEngine(setup.engine, spec);
   swarm_ = std::make_unique<cf::Swarm>(spec);
   // the host script runs before the firmware
   script_ = std::make_shared<cf::FormationScript>(setup_.schedule, formation_,

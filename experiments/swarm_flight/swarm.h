@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "controllers/crazyflie/engine_params.h"
 #include "controllers/crazyflie/formation.h"
 #include "controllers/crazyflie/formation_script.h"
 #include "controllers/crazyflie/param_blocks.h"
@@ -28,6 +29,7 @@ struct SwarmSetup {
   cf::PositioningConfig positioning;
   cf::RadioConfig radio;
   cf::AeroSwitches aero;
+  cf::EngineParams engine;  // swarm.engine, swarm.partitions, swarm.threads
   // render-only geoms in the model (the video); the dynamics are the same
   // bit for bit without them
   bool visuals = true;

@@ -83,7 +83,12 @@ void Simulation::AddPlantState(std::shared_ptr<PlantState> plant_state) {
 void Simulation::Start() {
   if (started_) return;
   // debug.nan_at_s, for every experiment alike (fault_injection.h)
-  if (NanInjectionTime() >= 0) {
+  if (stepper_ && (!force_models_.empty() || !plant_states_.empty())) {
+    throw Error(
+        "Simulation: force models and plant states cannot be attached to a "
+        "simulation whose physics is stepped elsewhere");
+  }
+  if (NanInjectionTime() >= 0 && !stepper_) {
     force_models_.push_back(
         std::make_shared<NanForceInjection>(NanInjectionTime()));
   }
@@ -112,9 +117,44 @@ void Simulation::Start() {
   mj_forward(model_.get(), data_.get());
   for (auto& p : plant_states_) p->Reset(model_.get(), data_.get());
   for (auto& s : controllers_) s.controller->Reset(model_.get(), data_.get());
+  if (stepper_) stepper_->Start(model_.get(), data_.get());
+}
+
+void Simulation::SetStepper(std::shared_ptr<Stepper> stepper) {
+  if (started_)
+    throw Error("Simulation: set the stepper before the first step");
+  stepper_ = std::move(stepper);
+}
+
+void Simulation::BeginStep() {
+  if (!started_) Start();
+  const mjModel* m = model_.get();
+  if (options_.mode != StepMode::kPlain || m->opt.integrator == mjINT_RK4 ||
+      stepper_) {
+    throw Error(
+        "Simulation: a step in two halves needs plain mode with Euler or "
+        "implicit");
+  }
+  begun_at_ = data_->time;
+  mj_step1(m, data_.get());
+  RunDueControllers();
+}
+
+void Simulation::EndStep() {
+  mjData* d = data_.get();
+  const mjModel* m = model_.get();
+  if (!force_models_.empty()) {
+    mju_zero(d->qfrc_applied, m->nv);
+    for (auto& f : force_models_) f->Apply(m, d, d->qfrc_applied);
+  }
+  mj_step2(m, d);
+  for (auto& p : plant_states_) p->Advance(m, d);
+  ++tick_;
+  if (options_.check_divergence) CheckDivergence(begun_at_);
 }
 
 void Simulation::Reset(int key) {
+  if (stepper_) throw Error("Simulation: Reset with an external stepper");
   if (key >= 0) {
     if (key >= model_->nkey) {
       throw Error("Simulation: keyframe " + std::to_string(key) +
@@ -161,7 +201,10 @@ void Simulation::Step() {
   mjData* d = data_.get();
   const mjModel* m = model_.get();
   const double t_before = d->time;
-  if (options_.mode == StepMode::kPlain) {
+  if (stepper_) {
+    RunDueControllers();
+    stepper_->Step(m, d);
+  } else if (options_.mode == StepMode::kPlain) {
     // euler and implicit split the step so controllers see sensors of the
     // current state; rk4 has no split, so its controllers see the sensors
     // of the previous step's forward pass

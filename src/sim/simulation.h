@@ -39,6 +39,18 @@ struct SimulationOptions {
 // d->time (0.004500000000000001).
 double StepsToTime(std::int64_t steps, double dt);
 
+// Advances a Simulation's data in place of mj_step (an engine that steps the
+// physics elsewhere, e.g. a swarm split over several MuJoCo worlds, and
+// mirrors the state into this data). Called after the simulation's own
+// controllers ran for the step; d->time must advance by one step.
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+  // once, at the end of Simulation::Start (after its mj_forward)
+  virtual void Start(const mjModel* m, mjData* d) = 0;
+  virtual void Step(const mjModel* m, mjData* d) = 0;
+};
+
 class Simulation : public CallbackTarget {
  public:
   explicit Simulation(ModelPtr model, SimulationOptions options = {});
@@ -74,6 +86,18 @@ class Simulation : public CallbackTarget {
   // One physics step. Throws DivergenceError on divergence.
   void Step();
 
+  // The same step in two halves, for engines that exchange data between
+  // simulations in mid-step (kPlain with Euler or implicit only; throws
+  // pg::Error otherwise): BeginStep runs mj_step1 and the due controllers,
+  // EndStep the force models, mj_step2, the plant states and the divergence
+  // check. Step() is BeginStep(); EndStep() in that mode, bit for bit.
+  void BeginStep();
+  void EndStep();
+
+  // Steps with `stepper` instead of mj_step (before Start; no force models
+  // or plant states may be attached: the stepper owns the physics).
+  void SetStepper(std::shared_ptr<Stepper> stepper);
+
   // Steps until time() >= t_end (within half a step).
   void StepUntil(double t_end);
 
@@ -99,6 +123,8 @@ class Simulation : public CallbackTarget {
   std::vector<Scheduled> controllers_;
   std::vector<std::shared_ptr<ForceModel>> force_models_;
   std::vector<std::shared_ptr<PlantState>> plant_states_;
+  std::shared_ptr<Stepper> stepper_;
+  double begun_at_ = 0.0;  // d->time at BeginStep
   std::array<int, mjNWARNING> warnings_seen_{};
   std::int64_t tick_ = 0;
   std::int64_t control_done_tick_ = -1;

@@ -4,4 +4,5 @@ list(APPEND PG_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/free_body.cc
   ${CMAKE_CURRENT_LIST_DIR}/model.cc
   ${CMAKE_CURRENT_LIST_DIR}/random.cc
-  ${CMAKE_CURRENT_LIST_DIR}/simulation.cc)
+  ${CMAKE_CURRENT_LIST_DIR}/simulation.cc
+  ${CMAKE_CURRENT_LIST_DIR}/step_pool.cc)

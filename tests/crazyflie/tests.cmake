@@ -23,3 +23,7 @@ target_compile_definitions(firmware_trace_test PRIVATE
   PG_FIRMWARE_TRACES="${CMAKE_CURRENT_LIST_DIR}/../data/firmware_traces"
   PG_REPLAY_BIN="$<TARGET_FILE:cf_firmware_replay>")
 add_dependencies(firmware_trace_test cf_firmware_replay)
+
+# the partitioned swarm engine against the single world
+pg_add_test(partitioned_swarm_test
+  ${CMAKE_CURRENT_LIST_DIR}/partitioned_swarm_test.cc)
