@@ -16,9 +16,10 @@ ParamBinding<EngineParams> EngineParamBlock() {
         e.engine =
             v == "single" ? SwarmEngine::kSingle : SwarmEngine::kPartitioned;
       });
-  b.Bind("swarm.partitions", &E::partitions, "", {0, 4096}, "worlds of the partitioned engine (0: automatic)");
-  b.Bind("swarm.threads", &E::threads, "",
-         {0, 256}, "threads of the partitioned engine (0: all cores)");
+  b.Bind("swarm.partitions", &E::partitions, "", {0, 4096},
+         "worlds of the partitioned engine (0: automatic)");
+  b.Bind("swarm.threads", &E::threads, "", {0, 256},
+         "threads of the partitioned engine (0: all cores)");
   return b;
 }
 

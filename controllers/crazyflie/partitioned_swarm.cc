@@ -196,8 +196,7 @@ PartitionedEngine::PartitionedEngine(const SwarmConfig& world,
   }
   int p = settings.partitions;
   if (p == 0) {
-    p = std::max(2, (n_ + kAutoDronesPerPartition - 1) /
-                        kAutoDronesPerPartition);
+    p = (n_ + kAutoDronesPerPartition - 1) / kAutoDronesPerPartition;
   }
   p = std::min(p, n_);
   parts_.resize(p);
@@ -342,7 +341,8 @@ void PartitionedEngine::Start(const mjModel* m, mjData* d) {
   // contiguous blocks of drone indices; the view's state is the start
   const int p = partitions();
   std::vector<std::vector<int>> lists(p);
-  for (int i = 0; i < n_; ++i) lists[static_cast<long>(i) * p / n_].push_back(i);
+  for (int i = 0; i < n_; ++i)
+    lists[static_cast<long>(i) * p / n_].push_back(i);
   for (int q = 0; q < p; ++q) {
     parts_[q] = Build(q, lists[q], d->time);
     for (size_t s = 0; s < lists[q].size(); ++s)
@@ -505,8 +505,8 @@ void PartitionedEngine::Migrate() {
   const double t = view_d_->time;
   for (size_t p = 0; p < parts_.size(); ++p) {
     if (!changed[p]) continue;
-    parts_[p] = lists[p].empty() ? nullptr
-                                 : Build(static_cast<int>(p), lists[p], t);
+    parts_[p] =
+        lists[p].empty() ? nullptr : Build(static_cast<int>(p), lists[p], t);
     for (size_t s = 0; s < lists[p].size(); ++s)
       where_[lists[p][s]] = {static_cast<int>(p), static_cast<int>(s)};
   }

@@ -48,7 +48,7 @@
 namespace pg::cf {
 
 struct PartitionSettings {
-  // number of worlds; 0: max(2, ceil(N / 32)), never more than N
+  // number of worlds; 0: ceil(N / 32), never more than N
   int partitions = 0;
   // threads stepping them; 0: min(partitions, hardware threads)
   int threads = 0;

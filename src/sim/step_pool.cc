@@ -24,7 +24,8 @@ StepPool::StepPool(int threads) {
   if (threads < 1)
     throw Error("StepPool: need at least one thread, got " +
                 std::to_string(threads));
-  for (int i = 1; i < threads; ++i) workers_.emplace_back([this] { WorkerLoop(); });
+  for (int i = 1; i < threads; ++i)
+    workers_.emplace_back([this] { WorkerLoop(); });
 }
 
 StepPool::~StepPool() {
@@ -43,8 +44,8 @@ void StepPool::Drain(std::uint64_t generation) {
       if ((t & ~0xffffffffull) != tag) return;
       i = static_cast<int>(t & 0xffffffffu);
       if (i >= n_.load(std::memory_order_acquire)) return;
-    } while (!ticket_.compare_exchange_weak(t, t + 1,
-                                            std::memory_order_acq_rel));
+    } while (
+        !ticket_.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel));
     try {
       (*task_.load(std::memory_order_acquire))(i);
     } catch (...) {
@@ -72,9 +73,8 @@ void StepPool::WorkerLoop() {
       if ((k & 63) == 63 && std::chrono::steady_clock::now() > until) {
         std::unique_lock lock(mutex_);
         sleepers_.fetch_add(1);  // seq_cst, against Wake()'s load
-        wake_.wait(lock, [&] {
-          return generation_.load() != seen || stop_.load();
-        });
+        wake_.wait(lock,
+                   [&] { return generation_.load() != seen || stop_.load(); });
         sleepers_.fetch_sub(1);
       }
       g = generation_.load(std::memory_order_acquire);

@@ -39,8 +39,7 @@ std::unique_ptr<Swarm> Fly(const Flight& f, SwarmEngine engine,
     const auto& g = f.goals[i];
     s->firmware(i).commander().send_position_setpoint(g[0], g[1], g[2], 0);
     for (int k = 0; f.hover_start && k < 4; ++k)
-      s->motors().Hold(s->model(), s->sim().data(), i, k,
-                       kMass * kGravity / 4);
+      s->motors().Hold(s->model(), s->sim().data(), i, k, kMass * kGravity / 4);
   }
   return s;
 }
@@ -53,7 +52,8 @@ double MaxDeviation(Swarm& a, Swarm& b, int steps) {
     b.sim().Step();
     for (int i = 0; i < a.n(); ++i) {
       const auto p = a.Position(i), q = b.Position(i);
-      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(p[k] - q[k]));
+      for (int k = 0; k < 3; ++k)
+        worst = std::max(worst, std::abs(p[k] - q[k]));
     }
   }
   return worst;
@@ -118,10 +118,12 @@ TEST(PartitionedSwarm, DronesOfTwoWorldsCollideAsInOne) {
     contacts_parts += parts->DroneContacts() > 0;
     for (int i = 0; i < 2; ++i) {
       const auto p = single->Position(i), q = parts->Position(i);
-      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(p[k] - q[k]));
+      for (int k = 0; k < 3; ++k)
+        worst = std::max(worst, std::abs(p[k] - q[k]));
     }
     const auto a = parts->Position(0), b = parts->Position(1);
-    closest = std::min(closest, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
+    closest =
+        std::min(closest, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
   }
   // they met in one world and MuJoCo kept them apart, in contact for as many
   // steps as in the single world

@@ -27,3 +27,14 @@ add_dependencies(firmware_trace_test cf_firmware_replay)
 # the partitioned swarm engine against the single world
 pg_add_test(partitioned_swarm_test
   ${CMAKE_CURRENT_LIST_DIR}/partitioned_swarm_test.cc)
+
+# swarm_flight with 256 drones on the partitioned engine starts and flies
+# (short, no video; metrics.json says completed)
+if(TARGET swarm_flight)
+  add_test(NAME swarm_flight.partitioned_256
+           COMMAND swarm_flight --quiet --no-video --overwrite --duration 0.3
+                   --set swarm.n=256 --set swarm.engine=partitioned
+                   --out ${CMAKE_BINARY_DIR}/test_runs/swarm_flight_256)
+  set_tests_properties(swarm_flight.partitioned_256 PROPERTIES LABELS unit
+                       TIMEOUT 120)
+endif()
