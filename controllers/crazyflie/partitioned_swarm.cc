@@ -247,7 +247,12 @@ std::unique_ptr<PartitionedEngine::Partition> PartitionedEngine::Build(
   // fatal CNSTRFULL warning, never silent
   sc.nconmax = 8 * k + 40;
   sc.njmax = 24 * k + 200;
-  ModelPtr model = LoadModelString(CrazyflieMjcf(sc), name_);
+  // no passive forces: the model has no springs, dampers or fluid, and the
+  // plain stepping applies every force model to qfrc_applied (skipping the
+  // pass changes no bit: tests/crazyflie/partitioned_swarm_test.cc)
+  std::shared_ptr<mjModel> model =
+      CopyModel(LoadModelString(CrazyflieMjcf(sc), name_).get());
+  model->opt.disableflags |= mjDSBL_PASSIVE;
   part->sim = std::make_unique<Simulation>(
       std::move(model), SimulationOptions{StepMode::kPlain, check_divergence_});
   Simulation& sim = *part->sim;
