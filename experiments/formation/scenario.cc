@@ -180,6 +180,7 @@ ParamBinding<Config> ConfigBinding() {
   b.Include(&C::ndi, NdiBinding());
   b.Include(&C::imu, ImuBinding());
   b.Include(&C::aero, cf::AeroParamBlock());
+  b.Include(&C::engine, cf::EngineParamBlock());
   b.Bind("accel.side_m", &C::accel_side_m, "m", {0.3, 3.0},
          "side of the seed's square (d_21)");
   b.Include(&C::accel, AccelBinding());
@@ -459,6 +460,7 @@ Flight::Flight(const Config& cfg, double duration_s, std::uint64_t seed,
   }
   spec.aero = cfg_.aero;
   spec.seed = seed;
+  cf::ApplyEngine(cfg_.engine, spec);
   swarm_ = std::make_unique<cf::Swarm>(spec);
   host_ = std::make_shared<formation::FormationHost>(
       cfg_.schedule, starts, swarm_->firmwares(), law, cfg_.telemetry, seed);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "controllers/crazyflie/engine_params.h"
 #include "controllers/crazyflie/estimator.h"
 #include "controllers/crazyflie/imu_noise.h"
 #include "controllers/crazyflie/ndi.h"
@@ -59,6 +60,7 @@ struct Config {
   // the plant's accelerometer (off by default) and aerodynamics
   cf::ImuNoiseConfig imu;
   cf::AeroSwitches aero;
+  cf::EngineParams engine;  // swarm.engine, swarm.partitions, swarm.threads
   // shared
   formation::FormationSchedule schedule;
   cf::TelemetryConfig telemetry;

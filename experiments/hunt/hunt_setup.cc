@@ -56,6 +56,7 @@ ParamBinding<HuntSetup> HuntParams() {
   b.Bind("hunt.start_radius_m", &S::start_radius, "m", {0.5, 5.0},
          "radius of the hunters' start ring");
   b.Include(&S::aero, cf::AeroParamBlock().Only({"aero.downwash"}));
+  b.Include(&S::engine, cf::EngineParamBlock());
   b.Include(&S::plant, cf::PlantParamBlock().Only({"crazyflie.mass_kg"}));
   b.Include(&S::positioning, cf::PositioningParamBlock());
   b.Renamed("target.z", "target.z_m")

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 
+#include "controllers/crazyflie/engine_params.h"
 #include "controllers/crazyflie/param_blocks.h"
 #include "controllers/hunting/hunt_planner.h"
 #include "src/io/param_binding.h"
@@ -37,6 +38,7 @@ struct HuntSetup : hunt::HuntPlannerConfig {
   cf::PlantParams plant;
   double timestep = 0.001;
   cf::AeroSwitches aero;
+  cf::EngineParams engine;  // swarm.engine, swarm.partitions, swarm.threads
   cf::PositioningConfig positioning;
   // render-only geoms in the model (off for runs without video: same
   // dynamics bit for bit, cheaper steps)

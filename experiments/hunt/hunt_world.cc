@@ -123,6 +123,7 @@ HuntWorld::HuntWorld(const HuntSetup& setup) : setup_(setup) {
   spec.firmware.positioning = setup.positioning;
   spec.seed = setup.seed;
   spec.aero = setup.aero;
+  cf::ApplyEngine(setup.engine, spec);
   swarm_ = std::make_unique<cf::Swarm>(spec);
   // host script first, then the firmware of every drone
   script_ = std::make_shared<HuntScript>(setup_, swarm_->firmwares());
