@@ -5,12 +5,10 @@
 #include <numeric>
 #include <thread>
 
-#include "controllers/crazyflie/accelerometers.h"
 #include "controllers/crazyflie/aero.h"
-#include "controllers/crazyflie/params.h"
-#include "controllers/crazyflie/rotors.h"
+#include "controllers/crazyflie/partition_downwash.h"
+#include "controllers/crazyflie/partitioned_swarm_parts.h"
 #include "controllers/crazyflie/swarm_builder.h"
-#include "controllers/crazyflie/thrust_map.h"
 #include "src/sim/error.h"
 #include "src/sim/free_body.h"
 #include "src/sim/model.h"
@@ -28,73 +26,6 @@ int SensorAdr(const mjModel* m, int i, const char* what, int dim,
   return SensorAddress(m, SensorName(i, what), dim, who);
 }
 
-}  // namespace
-
-// One MuJoCo world of the swarm: drones `drones` (global indices,
-// ascending) in slots 0..K-1, named cf<slot> in its model.
-struct PartitionedEngine::Partition {
-  std::vector<int> drones;
-  std::unique_ptr<Simulation> sim;
-  std::shared_ptr<Rotors> rotors;
-  std::shared_ptr<Accelerometers> acc;
-  std::vector<int> qpos, qvel, body;
-  std::vector<std::array<int, 4>> site;
-  std::vector<std::array<int, 3>> sensor;  // gyro, quat, pos
-};
-
-// what moves with a drone into another world
-struct PartitionedEngine::DroneState {
-  std::array<mjtNum, 7> qpos{};
-  std::array<mjtNum, 6> qvel{}, warm{};
-  std::array<double, 4> thrust{}, command{};
-};
-
-// MotorBank and Imu of drone i, wherever it is stepped. Called from the
-// partitions' threads, each for its own drones only.
-class PartitionedEngine::Router : public MotorBank, public Imu {
- public:
-  explicit Router(PartitionedEngine& e)
-      : e_(e), command_(4 * e.n_, 0.0), force_(e.n_, {0.0, 0.0, 0.0}) {}
-  void BindDrone(const mjModel*, int i, const std::string& who) override {
-    if (i < 0 || i >= e_.n_) {
-      throw Error(who + ": the partitioned swarm has " + std::to_string(e_.n_) +
-                  " drones");
-    }
-  }
-  void Command(mjData*, int i, int k, double thrust_n) override {
-    command_[4 * i + k] = thrust_n;
-    Rotors(i).SetCommand(e_.where_[i].slot, k, thrust_n);
-  }
-  double Thrust(const mjModel*, const mjData*, int i, int k) const override {
-    return e_.parts_[e_.where_[i].part]->rotors->Thrust(e_.where_[i].slot, k);
-  }
-  void Hold(const mjModel*, mjData*, int i, int k, double thrust_n) override {
-    command_[4 * i + k] = thrust_n;
-    Rotors(i).SetThrust(e_.where_[i].slot, k, thrust_n);
-  }
-  // the gyro as copied into the view with the drone's other sensors
-  std::array<double, 3> Gyro(const mjData* d, int i) const override {
-    const mjtNum* s = d->sensordata + e_.view_sensor_[i][0];
-    return {s[0], s[1], s[2]};
-  }
-  // the accelerometer after the last step (as cf::Accelerometers gives it)
-  std::array<double, 3> SpecificForce(const mjData*, int i) const override {
-    return force_[i];
-  }
-  double command(int i, int k) const { return command_[4 * i + k]; }
-  void set_force(int i, const std::array<double, 3>& f) { force_[i] = f; }
-
- private:
-  cf::Rotors& Rotors(int i) { return *e_.parts_[e_.where_[i].part]->rotors; }
-  PartitionedEngine& e_;
-  std::vector<double> command_;
-  std::vector<std::array<double, 3>> force_;
-};
-
-namespace {
-
-double RotorOmega(double thrust) { return PwmToOmega(ThrustToPwm(thrust)); }
-
 // Runs the firmware of a partition's drones where the single world's
 // control callback would (after mj_step1).
 class FirmwareRunner : public Controller {
@@ -110,65 +41,6 @@ class FirmwareRunner : public Controller {
   double dt_;
   std::function<void()> run_;
 };
-
-// cf::Downwash's force on the drones of one partition from every drone of
-// the swarm: the same arithmetic, the upper drones' discs from the engine's
-// snapshot of this step's position stage.
-class PartitionDownwash : public ForceModel {
- public:
-  using Discs = std::vector<std::array<RotorDisc, 4>>;
-  PartitionDownwash(const DownwashFlow& flow, const Discs& discs,
-                    const std::vector<Vec3>& centre,
-                    const PartitionedEngine::Partition& part)
-      : flow_(flow), discs_(discs), centre_(centre), part_(part) {}
-  std::string name() const override { return "crazyflie_downwash"; }
-  void Bind(const mjModel*) override {}
-  void Apply(const mjModel* m, mjData* d, mjtNum* qfrc) override;
-
- private:
-  const DownwashFlow& flow_;
-  const Discs& discs_;
-  const std::vector<Vec3>& centre_;
-  const PartitionedEngine::Partition& part_;
-  std::vector<size_t> above_;
-};
-
-void PartitionDownwash::Apply(const mjModel* m, mjData* d, mjtNum* qfrc) {
-  const size_t n = discs_.size();
-  for (size_t s = 0; s < part_.drones.size(); ++s) {
-    const size_t lo = part_.drones[s];
-    const Vec3& pl = centre_[lo];
-    above_.clear();
-    for (size_t up = 0; up < n; ++up) {
-      const Vec3& pu = centre_[up];
-      const double dz = pu[2] - pl[2];
-      if (up == lo || dz < -2.0 * kArm) continue;  // tilt moves rotors < arm
-      const double reach = flow_.Reach(discs_[up], std::max(dz, 0.0) + kArm);
-      if (std::hypot(pu[0] - pl[0], pu[1] - pl[1]) > reach + 2.0 * kArm)
-        continue;
-      above_.push_back(up);
-    }
-    if (above_.empty()) continue;
-    const int body = part_.body[s];
-    const mjtNum* R = d->xmat + 9 * body;
-    const mjtNum* v = d->qvel + part_.qvel[s];
-    const double climb = R[2] * v[0] + R[5] * v[1] + R[8] * v[2];
-    for (int k = 0; k < 4; ++k) {
-      double w2 = 0.0;
-      for (size_t up : above_) {
-        const double u = flow_.DownwardVelocity(discs_[up], discs_[lo][k].pos);
-        w2 += u * u;
-      }
-      const double w = std::sqrt(w2);
-      const double t = discs_[lo][k].thrust;
-      const double dt = flow_.ThrustChange(t, RotorOmega(t), climb, w * R[8]);
-      if (dt == 0.0) continue;
-      mjtNum f[3] = {R[2] * dt, R[5] * dt, R[8] * dt}, zero[3] = {0, 0, 0};
-      mj_applyFT(m, d, f, zero, d->site_xpos + 3 * part_.site[s][k], body,
-                 qfrc);
-    }
-  }
-}
 
 }  // namespace
 
@@ -299,34 +171,6 @@ std::unique_ptr<PartitionedEngine::Partition> PartitionedEngine::Build(
   return part;
 }
 
-PartitionedEngine::DroneState PartitionedEngine::Capture(int i) const {
-  const Partition& p = *parts_[where_[i].part];
-  const int s = where_[i].slot;
-  const mjData* d = p.sim->data();
-  DroneState st;
-  std::copy_n(d->qpos + p.qpos[s], 7, st.qpos.begin());
-  std::copy_n(d->qvel + p.qvel[s], 6, st.qvel.begin());
-  std::copy_n(d->qacc_warmstart + p.qvel[s], 6, st.warm.begin());
-  for (int k = 0; k < 4; ++k) {
-    st.thrust[k] = p.rotors->Thrust(s, k);
-    st.command[k] = router_->command(i, k);
-  }
-  return st;
-}
-
-void PartitionedEngine::Restore(int i, const DroneState& st) {
-  Partition& p = *parts_[where_[i].part];
-  const int s = where_[i].slot;
-  mjData* d = p.sim->data();
-  std::copy_n(st.qpos.begin(), 7, d->qpos + p.qpos[s]);
-  std::copy_n(st.qvel.begin(), 6, d->qvel + p.qvel[s]);
-  std::copy_n(st.warm.begin(), 6, d->qacc_warmstart + p.qvel[s]);
-  for (int k = 0; k < 4; ++k) {
-    p.rotors->SetThrust(s, k, st.thrust[k]);
-    p.rotors->SetCommand(s, k, st.command[k]);
-  }
-}
-
 void PartitionedEngine::Start(const mjModel* m, mjData* d) {
   view_m_ = m;
   view_d_ = d;
@@ -448,76 +292,6 @@ void PartitionedEngine::Step(const mjModel* m, mjData* d) {
     mj_camlight(m, d);
   }
   Migrate();
-}
-
-namespace {
-
-int Root(std::vector<int>& up, int i) {
-  while (up[i] != i) i = up[i] = up[up[i]];
-  return i;
-}
-
-}  // namespace
-
-void PartitionedEngine::Migrate() {
-  const mjtNum* q = view_d_->qpos;
-  auto pos = [&](int i) { return q + view_qpos_[i]; };
-  // sweep along x; the order of the last step is nearly sorted
-  for (size_t a = 1; a < order_.size(); ++a) {
-    const int v = order_[a];
-    const double xv = pos(v)[0];
-    size_t b = a;
-    for (; b > 0 && pos(order_[b - 1])[0] > xv; --b) order_[b] = order_[b - 1];
-    order_[b] = v;
-  }
-  std::vector<std::pair<int, int>> near;
-  bool across = false;
-  for (size_t a = 0; a < order_.size(); ++a) {
-    const mjtNum* pi = pos(order_[a]);
-    for (size_t b = a + 1; b < order_.size(); ++b) {
-      const mjtNum* pj = pos(order_[b]);
-      if (pj[0] - pi[0] > near_m_) break;
-      if (mju_dist3(pi, pj) > near_m_) continue;
-      const int i = order_[a], j = order_[b];
-      near.emplace_back(std::min(i, j), std::max(i, j));
-      across = across || where_[i].part != where_[j].part;
-    }
-  }
-  if (!across) return;
-  // clusters of near drones go to the partition of their lowest index
-  std::vector<int> up(n_);
-  std::iota(up.begin(), up.end(), 0);
-  for (auto [i, j] : near) {
-    const int a = Root(up, i), b = Root(up, j);
-    up[std::max(a, b)] = std::min(a, b);  // the root is the lowest index
-  }
-  std::vector<int> target(n_);
-  std::vector<bool> changed(parts_.size(), false);
-  for (int i = 0; i < n_; ++i) {
-    target[i] = where_[Root(up, i)].part;
-    if (target[i] != where_[i].part) {
-      changed[target[i]] = changed[where_[i].part] = true;
-      ++migrations_;
-    }
-  }
-  std::vector<std::vector<int>> lists(parts_.size());
-  std::vector<DroneState> states(n_);
-  for (int i = 0; i < n_; ++i) {
-    if (!changed[where_[i].part] && !changed[target[i]]) continue;
-    states[i] = Capture(i);
-    lists[target[i]].push_back(i);
-  }
-  const double t = view_d_->time;
-  for (size_t p = 0; p < parts_.size(); ++p) {
-    if (!changed[p]) continue;
-    parts_[p] =
-        lists[p].empty() ? nullptr : Build(static_cast<int>(p), lists[p], t);
-    for (size_t s = 0; s < lists[p].size(); ++s)
-      where_[lists[p][s]] = {static_cast<int>(p), static_cast<int>(s)};
-  }
-  for (size_t p = 0; p < parts_.size(); ++p) {
-    for (int i : lists[p]) Restore(i, states[i]);
-  }
 }
 
 int PartitionedEngine::DroneContacts() const {
