@@ -18,7 +18,8 @@ namespace {
 
 // drones per world above which the automatic count adds partitions
 // (2.2.2's mjData holds njmax^2 numbers, so memory and the time to build a
-// world grow with its square: 32 drones build in milliseconds)
+// world grow with its square: a 32-drone world builds in about 0.1 s, a
+// 64-drone one in 0.6 s)
 constexpr int kAutoDronesPerPartition = 32;
 
 int SensorAdr(const mjModel* m, int i, const char* what, int dim,
