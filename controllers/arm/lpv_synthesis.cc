@@ -1,9 +1,11 @@
 #include "controllers/arm/lpv_synthesis.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <string>
 
 #include "src/sim/error.h"
+#include "src/sim/random.h"
 
 namespace pg::arm {
 namespace {
@@ -63,6 +65,63 @@ Eigen::VectorXd StateScale(const LpvDesignOptions& o) {
   return s;
 }
 
+// the vertex LMIs evaluated numerically at a solution (scaled units):
+// largest eigenvalue of the bounded-real and the disc block
+double VertexMargin(const AugmentedPlant& p, const MatrixXd& x,
+                    const MatrixXd& y, double gamma, double radius) {
+  const int n = kAugStates;
+  const MatrixXd ax = p.a * x + p.b2 * y;
+  MatrixXd brl = MatrixXd::Zero(n + kAugW + kAugZ, n + kAugW + kAugZ);
+  brl.topLeftCorner(n, n) = ax + ax.transpose();
+  brl.block(n, 0, kAugW, n) = p.b1.transpose();
+  brl.block(0, n, n, kAugW) = p.b1;
+  brl.block(n, n, kAugW, kAugW) = -gamma * MatrixXd::Identity(kAugW, kAugW);
+  const MatrixXd cz = p.c1 * x + p.d12 * y;
+  brl.block(n + kAugW, 0, kAugZ, n) = cz;
+  brl.block(0, n + kAugW, n, kAugZ) = cz.transpose();
+  brl.bottomRightCorner(kAugZ, kAugZ) =
+      -gamma * MatrixXd::Identity(kAugZ, kAugZ);
+  MatrixXd disc(2 * n, 2 * n);
+  disc << -radius * x, ax, ax.transpose(), -radius * x;
+  return std::max(
+      Eigen::SelfAdjointEigenSolver<MatrixXd>(brl).eigenvalues().maxCoeff(),
+      Eigen::SelfAdjointEigenSolver<MatrixXd>(disc).eigenvalues().maxCoeff());
+}
+
+// phi of every data column
+MatrixXd DataPhi(const PcaMapping& pca, const MatrixXd& data) {
+  MatrixXd phi(pca.components(), data.cols());
+  for (int c = 0; c < data.cols(); ++c) phi.col(c) = pca.Phi(data.col(c));
+  return phi;
+}
+
+// the data points extreme in +-each axis and in `n` seeded random
+// directions, without repeats, in a fixed order
+std::vector<Eigen::VectorXd> SupportPoints(const MatrixXd& phi, int n) {
+  const int k = static_cast<int>(phi.rows());
+  std::vector<Eigen::VectorXd> dirs;
+  for (int j = 0; j < k; ++j) {
+    dirs.push_back(Eigen::VectorXd::Unit(k, j));
+    dirs.push_back(-Eigen::VectorXd::Unit(k, j));
+  }
+  Rng rng(4004);
+  for (int i = 0; i < n; ++i) {
+    Eigen::VectorXd d(k);
+    for (int j = 0; j < k; ++j) d[j] = rng.Uniform(-1, 1);
+    dirs.push_back(d);
+  }
+  std::vector<int> picked;
+  for (const auto& d : dirs) {
+    Eigen::Index best;
+    (d.transpose() * phi).maxCoeff(&best);
+    if (std::find(picked.begin(), picked.end(), best) == picked.end())
+      picked.push_back(static_cast<int>(best));
+  }
+  std::vector<Eigen::VectorXd> out;
+  for (int c : picked) out.push_back(phi.col(c));
+  return out;
+}
+
 }  // namespace
 
 AugmentedPlant Augment(const Theta& theta, const LpvDesignOptions& o) {
@@ -120,8 +179,15 @@ LpvDesign SynthesizePolytopic(const LpvArmConstants& b,
                o.components));
 }
 
-LpvDesign SynthesizeOnBox(const LpvArmConstants& b, const LpvDesignOptions& o,
-                          const PcaMapping& pca) {
+namespace {
+
+// one SDP on the given vertices; with data_phi, the LMIs checked at each
+// data point afterwards (worst margin and the worst points' columns)
+LpvDesign SolveOnCorners(const LpvArmConstants& b, const LpvDesignOptions& o,
+                         const PcaMapping& pca,
+                         const std::vector<Eigen::VectorXd>& corners,
+                         const MatrixXd& data_phi,
+                         std::vector<std::pair<double, int>>* violated) {
   LpvDesign d;
   d.options = o;
   d.constants = b;
@@ -150,15 +216,17 @@ LpvDesign SynthesizeOnBox(const LpvArmConstants& b, const LpvDesignOptions& o,
     for (int j = 0; j <= nk; ++j)
       yb.AddSym(kAugStates + 3 * j, 0, MatrixXd::Identity(3, 3), y[j], i_n);
   }
-  d.vertices = 1 << nk;
-  for (int v = 0; v < d.vertices; ++v) {
-    Eigen::VectorXd phi(nk);
-    for (int j = 0; j < nk; ++j)
-      phi[j] = (v >> j) & 1 ? d.pca.phi_max[j] : d.pca.phi_min[j];
+  d.vertices = static_cast<int>(corners.size());
+  for (const auto& phi : corners) {
     AddVertex(&pb, Scaled(Augment(d.pca.ThetaHat(phi), o), o, StateScale(o)), x,
               y, phi, gamma, o.pole_radius / o.time_scale);
   }
   d.solve = pb.Solve(o.solver);
+  if (!d.solve.verified && !o.solver.stable) {
+    lmi::SolveOptions again = o.solver;  // SDPA's slower, steadier steps
+    again.stable = true;
+    d.solve = pb.Solve(again);
+  }
   if (!d.solve.verified) {
     throw Error("lpv synthesis: no verified solution (SDPA " + d.solve.status +
                 ")");
@@ -173,7 +241,60 @@ LpvDesign SynthesizeOnBox(const LpvArmConstants& b, const LpvDesignOptions& o,
     d.k.push_back(o.torque_unit * lmi::ValueOf(yj, d.solve.x) * xinv *
                   sc.cwiseInverse().asDiagonal());
   }
+  if (data_phi.size() > 0) {
+    // the LMIs at every data point: their hull is then covered
+    d.data_points = static_cast<int>(data_phi.cols());
+    d.data_worst_eigenvalue = -1e300;
+    for (int c = 0; c < data_phi.cols(); ++c) {
+      const Eigen::VectorXd phi = data_phi.col(c);
+      MatrixXd yv = lmi::ValueOf(y[0], d.solve.x);
+      for (int j = 0; j < nk; ++j)
+        yv += phi[j] * lmi::ValueOf(y[j + 1], d.solve.x);
+      const double m = VertexMargin(
+          Scaled(Augment(d.pca.ThetaHat(phi), o), o, StateScale(o)), xs, yv,
+          d.gamma, o.pole_radius / o.time_scale);
+      d.data_worst_eigenvalue = std::max(d.data_worst_eigenvalue, m);
+      if (m > -0.5 * o.solver.margin) violated->push_back({-m, c});
+    }
+  }
   return d;
+}
+
+}  // namespace
+
+LpvDesign SynthesizeOnBox(const LpvArmConstants& b, const LpvDesignOptions& o,
+                          const PcaMapping& pca) {
+  const int nk = pca.components();
+  std::vector<Eigen::VectorXd> corners;
+  MatrixXd data_phi;
+  if (o.polytope == LpvDesignOptions::Polytope::kDataHull) {
+    data_phi =
+        DataPhi(pca, ThetaData(b, SchedulingBounds::Seed(), o.grid_per_axis));
+    corners = SupportPoints(data_phi, o.hull_directions);
+  } else {
+    for (int v = 0; v < (1 << nk); ++v) {
+      Eigen::VectorXd phi(nk);
+      for (int j = 0; j < nk; ++j)
+        phi[j] = (v >> j) & 1 ? pca.phi_max[j] : pca.phi_min[j];
+      corners.push_back(phi);
+    }
+  }
+  // kDataHull: data points where the LMIs fail join the vertices (the
+  // worst 8 per round), until they hold at every data point
+  for (int round = 0;; ++round) {
+    std::vector<std::pair<double, int>> violated;
+    LpvDesign d = SolveOnCorners(b, o, pca, corners, data_phi, &violated);
+    d.refinement_rounds = round;
+    if (violated.empty()) return d;
+    if (round + 1 >= o.max_rounds) {
+      throw Error("lpv synthesis: LMIs fail at " +
+                  std::to_string(violated.size()) + " data points after " +
+                  std::to_string(o.max_rounds) + " rounds");
+    }
+    std::sort(violated.begin(), violated.end());
+    for (size_t i = 0; i < violated.size() && i < 8; ++i)
+      corners.push_back(data_phi.col(violated[i].second));
+  }
 }
 
 }  // namespace pg::arm

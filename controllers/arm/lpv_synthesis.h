@@ -41,8 +41,15 @@ struct LpvDesignOptions {
   LpvWeights weights;
   double actuator_tau = 1.0 / 300;  // s, torque filter
   double pole_radius = 400;         // rad/s, closed-loop poles within
-  int components = 1;               // PCA components kept (docs/LPV.md)
-  int grid_per_axis = 7;            // scheduling grid of the PCA data
+  int components = 3;               // PCA components kept (the seed's 3)
+  // where the vertex LMIs are imposed: the corners of phi's box, or the
+  // support points of the data's phi in `hull_directions` directions (a
+  // polytope inside the data's convex hull); with kDataHull the LMIs are
+  // then checked at every data point, which covers the data's hull
+  enum class Polytope { kBox, kDataHull } polytope = Polytope::kDataHull;
+  int hull_directions = 96;
+  int max_rounds = 4;     // kDataHull: solves with added violated points
+  int grid_per_axis = 5;  // scheduling grid of the PCA data
   // bounds X < x_bound I and [Y0; Y1; ..]^T [Y0; ..] < y_bound I: without
   // them the feasible set has directions of zero cost (the weights' modes
   // the input cannot reach), the dual no interior point, and SDPA stalls
@@ -75,6 +82,11 @@ struct LpvDesign {
   double gamma = 0;
   lmi::SolveResult solve;  // solver status, time, checked eigenvalues
   int vertices = 0;
+  // kDataHull: largest eigenvalue of the LMIs over all data points (scaled
+  // units; < 0: they hold on the data's convex hull)
+  double data_worst_eigenvalue = 0;
+  int data_points = 0;
+  int refinement_rounds = 0;
 
   // phi clamped into the design box
   Eigen::VectorXd ClampedPhi(const Theta& theta) const;

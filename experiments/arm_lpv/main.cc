@@ -17,7 +17,9 @@ namespace pg {
 namespace {
 
 void Declare(ParamSet& p) {
-  p.AddInt("lpv.components", 1, "PCA components the controller uses", 1, 4);
+  p.AddInt("lpv.components", 3, "PCA components the controller uses", 1, 4);
+  p.AddChoice("lpv.polytope", "data_hull", {"data_hull", "box"},
+              "where the vertex LMIs are imposed");
   p.AddDouble("lpv.pole_radius_radps", 400, "closed-loop poles within", 50,
               2000);
   p.AddDouble("lpv.actuator_tau_s", 1.0 / 300, "torque filter", 1e-3, 0.05);
@@ -33,6 +35,9 @@ arm::LpvDesignOptions DesignOptions(const ParamSet& p) {
   o.components = static_cast<int>(p.GetInt("lpv.components"));
   o.pole_radius = p.GetDouble("lpv.pole_radius_radps");
   o.actuator_tau = p.GetDouble("lpv.actuator_tau_s");
+  const std::string& poly = p.GetString("lpv.polytope");
+  o.polytope = poly == "box" ? arm::LpvDesignOptions::Polytope::kBox
+                             : arm::LpvDesignOptions::Polytope::kDataHull;
   return o;
 }
 
@@ -61,6 +66,10 @@ void Run(RunContext& ctx) {
       {"gamma", design->gamma},
       {"solver_status", design->solve.status},
       {"solve_s", design->solve.seconds},
+      {"vertices", design->vertices},
+      {"refinement_rounds", design->refinement_rounds},
+      {"data_points", design->data_points},
+      {"data_worst_eigenvalue", design->data_worst_eigenvalue},
       {"synthesis_s",
        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
            .count()}};

@@ -45,39 +45,50 @@ void StudyComponents(const arm::LpvArmConstants& b,
   for (int i = 0; i < 16; ++i) sv.Log({i + 1.0, all.singular_values[i]});
   sv.Close();
   std::ostringstream md;
-  md << "| components | accuracy (sum sigma) | variance kept | [A B] error "
-        "max / mean | gamma | SDPA status | iterations | time s | LMIs "
-        "verified |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  for (int k = 1; k <= 4; ++k) {
-    const arm::PcaMapping p = arm::BuildPca(data, k);
-    const auto [worst, mean] = ModelError(p, data);
-    nlohmann::json j{{"components", k},
-                     {"accuracy", p.accuracy()},
-                     {"variance_kept", p.variance_kept()},
-                     {"model_error_max", worst},
-                     {"model_error_mean", mean}};
-    std::string gamma = "-", status, iters = "-", secs = "-", ok = "no";
-    try {
-      const arm::LpvDesign d = arm::SynthesizeOnBox(b, o, p);
-      j["gamma"] = d.gamma;
-      gamma = FormatReadable(d.gamma, 4);
-      status = d.solve.status;
-      iters = std::to_string(d.solve.iterations);
-      secs = FormatReadable(d.solve.seconds, 3);
-      ok = "yes";
-      j["solver_status"] = d.solve.status;
-      j["solve_s"] = d.solve.seconds;
-    } catch (const Error& e) {
-      status = e.what();
+  md << "| polytope | components | vertices | accuracy (sum sigma) | "
+        "variance kept | [A B] error max / mean | gamma | SDPA status | "
+        "iterations | time s | LMIs verified |\n| --- | --- | --- | --- | "
+        "--- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto poly : {arm::LpvDesignOptions::Polytope::kBox,
+                          arm::LpvDesignOptions::Polytope::kDataHull}) {
+    const bool hull = poly == arm::LpvDesignOptions::Polytope::kDataHull;
+    for (int k = 1; k <= 4; ++k) {
+      const arm::PcaMapping p = arm::BuildPca(data, k);
+      const auto [worst, mean] = ModelError(p, data);
+      nlohmann::json j{{"polytope", hull ? "data_hull" : "box"},
+                       {"components", k},
+                       {"accuracy", p.accuracy()},
+                       {"variance_kept", p.variance_kept()},
+                       {"model_error_max", worst},
+                       {"model_error_mean", mean}};
+      std::string gamma = "-", status, iters = "-", secs = "-", ok = "no",
+                  verts = "-";
+      arm::LpvDesignOptions ok_o = o;
+      ok_o.polytope = poly;
+      try {
+        const arm::LpvDesign d = arm::SynthesizeOnBox(b, ok_o, p);
+        j["gamma"] = d.gamma;
+        j["vertices"] = d.vertices;
+        j["solve_s"] = d.solve.seconds;
+        gamma = FormatReadable(d.gamma, 4);
+        status = d.solve.status;
+        iters = std::to_string(d.solve.iterations);
+        secs = FormatReadable(d.solve.seconds, 3);
+        verts = std::to_string(d.vertices);
+        ok = "yes";
+      } catch (const Error& e) {
+        status = e.what();
+      }
+      while (!status.empty() && status.back() == ' ') status.pop_back();
       j["solver_status"] = status;
+      metrics["pca"].push_back(j);
+      md << "| " << (hull ? "data hull" : "box") << " | " << k << " | " << verts
+         << " | " << FormatReadable(p.accuracy(), 3) << " | "
+         << FormatReadable(p.variance_kept(), 3) << " | "
+         << FormatReadable(worst, 3) << " / " << FormatReadable(mean, 3)
+         << " | " << gamma << " | " << status << " | " << iters << " | " << secs
+         << " | " << ok << " |\n";
     }
-    while (!status.empty() && status.back() == ' ') status.pop_back();
-    metrics["pca"].push_back(j);
-    md << "| " << k << " | " << FormatReadable(p.accuracy(), 3) << " | "
-       << FormatReadable(p.variance_kept(), 3) << " | "
-       << FormatReadable(worst, 3) << " / " << FormatReadable(mean, 3) << " | "
-       << gamma << " | " << status << " | " << iters << " | " << secs << " | "
-       << ok << " |\n";
   }
   folder.WriteText("lmi_report.md", md.str());
   PlotSeries s{"sigma_i of the normalised data matrix", {}, {}, "linespoints"};
@@ -126,23 +137,23 @@ void CheckDesign(const arm::LpvDesign& d, int grid_per_axis,
   c["trajectory_points"] = points;
   c["trajectory_max_real_pole"] = tre;
   c["trajectory_max_lyapunov_rate"] = tly;
-  // frozen L2 gain: vertices of the reduced box and the full model's grid
+  // frozen L2 gain: the reduced model at data points (a 3^5 grid, a subset
+  // of the design's data grid for odd grids: guaranteed below gamma) and
+  // the full model at the same points
   const auto w = arm::LogFrequencies(0.01, 1e4, 80);
   std::vector<PlotSeries> series;
   double peak_vertex = 0, peak_full = 0;
-  const int nk = d.pca.components();
-  for (int v = 0; v < (1 << nk); ++v) {
-    Eigen::VectorXd phi(nk);
-    for (int j = 0; j < nk; ++j)
-      phi[j] = (v >> j) & 1 ? d.pca.phi_max[j] : d.pca.phi_min[j];
-    const auto s = arm::SigmaMax(d, d.pca.ThetaHat(phi), w);
-    for (double x : s) peak_vertex = std::max(peak_vertex, x);
-    series.push_back({"vertex " + std::to_string(v), w, s});
-  }
+  int shown = 0;
   for (const auto& rho :
        arm::SchedulingGrid(arm::SchedulingBounds::Seed(), 3)) {
-    const auto s = arm::SigmaMax(d, arm::AffineParameters(d.constants, rho), w);
-    for (double x : s) peak_full = std::max(peak_full, x);
+    const Theta th = arm::AffineParameters(d.constants, rho);
+    const auto s = arm::SigmaMax(d, d.pca.ThetaHat(d.ClampedPhi(th)), w);
+    for (double x : s) peak_vertex = std::max(peak_vertex, x);
+    const auto f = arm::SigmaMax(d, th, w);
+    for (double x : f) peak_full = std::max(peak_full, x);
+    if (shown++ % 60 == 0) {
+      series.push_back({"reduced, grid point " + std::to_string(shown), w, s});
+    }
   }
   const auto s0 = arm::SigmaMax(
       d, arm::AffineParameters(d.constants, arm::Vector5::Zero()), w);
@@ -154,7 +165,7 @@ void CheckDesign(const arm::LpvDesign& d, int grid_per_axis,
                     3,
                     "#c00000"});
   c["gamma"] = d.gamma;
-  c["l2_gain_vertices"] = peak_vertex;
+  c["l2_gain_reduced_grid"] = peak_vertex;
   c["l2_gain_full_grid"] = peak_full;
   PlotFigure f{"sigma_max of T_wz (frozen parameters)", "omega [rad/s]",
                "sigma_max", series};

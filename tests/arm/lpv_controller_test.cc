@@ -14,14 +14,17 @@
 namespace pg::arm {
 namespace {
 
-std::shared_ptr<const LpvDesign> Design(const mjModel* m) {
-  static const auto d = DesignForModel(m);  // one synthesis per binary
-  return d;
+// one component on phi's box: cheap, for the step test
+std::shared_ptr<const LpvDesign> SmallDesign(const mjModel* m) {
+  LpvDesignOptions o;
+  o.components = 1;
+  o.polytope = LpvDesignOptions::Polytope::kBox;
+  return DesignForModel(m, o);
 }
 
 TEST(LpvController, HoldsAPoseAndTracksAStep) {
   auto model = test::ArmScene();
-  auto design = Design(model.get());
+  auto design = SmallDesign(model.get());
   const ArmModel arm = ArmModel::Bind(model.get(), "test");
   for (const ArmVector start :
        {test::Deg(-90, -20, 90, 0, 0, 0), test::Deg(-60, 30, -50, 0, 0, 0)}) {
@@ -53,9 +56,28 @@ TEST(LpvController, HoldsAPoseAndTracksAStep) {
   }
 }
 
-TEST(LpvController, BeatsThePdOnTheSeedsMotionByTheSeedsRatio) {
+// the default design (three components, LMIs on the data's hull): its LMI
+// checks and the seed's comparison in one case, to synthesise it once
+TEST(LpvController, DefaultDesignHoldsItsLmisAndBeatsThePdByTheSeedsRatio) {
   auto model = test::ArmScene();
-  auto design = Design(model.get());
+  // the default design on a 3^5 data grid instead of 5^5 (test time)
+  LpvDesignOptions o;
+  o.grid_per_axis = 3;
+  auto design = DesignForModel(model.get(), o);
+  ASSERT_EQ(design->pca.components(), 3);
+  EXPECT_TRUE(design->solve.verified) << design->solve.status;
+  // the LMIs hold at every point of the data grid (so on its hull)
+  EXPECT_EQ(design->data_points, 243);
+  EXPECT_LT(design->data_worst_eigenvalue, 0.0);
+  EXPECT_LT(design->gamma, 20.0);
+  // frozen L2 gain of the reduced model at data points below gamma
+  const auto w = LogFrequencies(0.01, 1e4, 40);
+  for (const auto& rho : SchedulingGrid(SchedulingBounds::Seed(), 3)) {
+    const Theta th = AffineParameters(design->constants, rho);
+    for (double s :
+         SigmaMax(*design, design->pca.ThetaHat(design->ClampedPhi(th)), w))
+      ASSERT_LT(s, design->gamma);
+  }
   const MotionRecord pd = RunSeedMotion(
       model, [](auto r) { return std::make_shared<ManufacturerPd>(r); });
   const MotionRecord lpv = RunSeedMotion(model, [&](auto r) {

@@ -93,9 +93,15 @@ TEST(LpvPca, ReconstructionErrorFallsWithComponents) {
   EXPECT_LT(last, 1e-12 * data.size());  // all 16: exact
 }
 
-TEST(LpvSynthesis, PolytopicDesignHoldsItsLmisAndStabilisesTheFullModel) {
+TEST(LpvSynthesis, BoxDesignHoldsItsLmisAndStabilisesTheFullModel) {
+  // one component on phi's box (cheap; the default, three components on
+  // the data's hull, is checked in lpv_controller_test)
   const LpvArmConstants b = Constants();
-  const LpvDesign d = SynthesizePolytopic(b);
+  LpvDesignOptions o;
+  o.components = 1;
+  o.polytope = LpvDesignOptions::Polytope::kBox;
+  const LpvDesign d = SynthesizePolytopic(b, o);
+  EXPECT_EQ(d.vertices, 2);
   EXPECT_TRUE(d.solve.verified) << d.solve.status;
   for (double e : d.solve.worst_eigenvalue) EXPECT_LT(e, 0.0);
   EXPECT_GT(d.gamma, 0.0);
