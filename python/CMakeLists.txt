@@ -23,7 +23,7 @@ include(${PROJECT_SOURCE_DIR}/src/linsys/sources.cmake)
 set(PG_CONTROLLER_SOURCES "")
 include(${PROJECT_SOURCE_DIR}/controllers/crazyflie/sources.cmake)
 list(FILTER PG_CONTROLLER_SOURCES EXCLUDE REGEX
-     "/(identify|swarm_metrics|test_stand|param_blocks)\\.cc$")
+     "/(identify|swarm_metrics|test_stand|param_blocks|engine_params)\\.cc$")
 list(APPEND PG_CONTROLLER_SOURCES
   ${PROJECT_SOURCE_DIR}/controllers/fl_lqr/fl_lqr.cc
   ${PROJECT_SOURCE_DIR}/controllers/fl_lqr/seed_quad.cc

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "controllers/crazyflie/crazyflie_mjcf.h"
+#include "controllers/crazyflie/jet_forces.h"
 #include "controllers/crazyflie/mixer.h"
 #include "controllers/crazyflie/params.h"
 #include "controllers/crazyflie/thrust_map.h"
@@ -114,39 +115,17 @@ void Downwash::Apply(const mjModel* m, mjData* d, mjtNum* qfrc) {
   }
   for (size_t lo = 0; lo < drones_.size(); ++lo) {
     const DroneHandles& h = drones_[lo];
-    // the drones whose flow can reach this one (centres: cheap reject)
+    // the drones whose flow can reach this one
     const mjtNum* pl = d->xpos + 3 * h.body;
     std::vector<size_t> above;
     for (size_t up = 0; up < drones_.size(); ++up) {
-      const mjtNum* pu = d->xpos + 3 * drones_[up].body;
-      const double dz = pu[2] - pl[2];
-      if (up == lo || dz < -2.0 * kArm) continue;  // tilt moves rotors < arm
-      const double reach = flow_.Reach(discs[up], std::max(dz, 0.0) + kArm);
-      if (std::hypot(pu[0] - pl[0], pu[1] - pl[1]) > reach + 2.0 * kArm)
-        continue;
-      above.push_back(up);
+      if (up != lo &&
+          JetMayReach(flow_, discs[up], d->xpos + 3 * drones_[up].body, pl)) {
+        above.push_back(up);
+      }
     }
     if (above.empty()) continue;
-    const mjtNum* R = d->xmat + 9 * h.body;
-    const mjtNum* v = d->qvel + h.qvel;  // world linear velocity
-    const double climb = R[2] * v[0] + R[5] * v[1] + R[8] * v[2];
-    for (int k = 0; k < 4; ++k) {
-      // downward air speed at this rotor from every drone above: the jets'
-      // momentum fluxes add (rho U^2 per area), so their speeds add in
-      // quadrature
-      double w2 = 0.0;
-      for (size_t up : above) {
-        const double u = flow_.DownwardVelocity(discs[up], discs[lo][k].pos);
-        w2 += u * u;
-      }
-      const double w = std::sqrt(w2);
-      const double t = discs[lo][k].thrust;
-      // inflow along the rotor axis: the air's velocity (0, 0, -w) on -z_body
-      const double dt = flow_.ThrustChange(t, RotorOmega(t), climb, w * R[8]);
-      if (dt == 0.0) continue;
-      mjtNum f[3] = {R[2] * dt, R[5] * dt, R[8] * dt}, zero[3] = {0, 0, 0};
-      mj_applyFT(m, d, f, zero, d->site_xpos + 3 * h.site[k], h.body, qfrc);
-    }
+    ApplyJetThrust(m, d, flow_, discs, lo, above, h.body, h.qvel, h.site, qfrc);
   }
 }
 

@@ -315,16 +315,8 @@ Setpoint FirmwareCommander::Update(double t, const State& st) {
   const long shutdown = std::lround(wd_.shutdown_s / kTickS);
   if (!locked_ && age > shutdown && !IsNull(sp_)) locked_ = true;
   if (locked_ || age > shutdown) return Setpoint{};
-  Setpoint sp = sp_;
-  if (age > std::lround(wd_.stabilize_s / kTickS)) {
-    // supervisorStateWarningLevelOut
-    sp.x = sp.y = Mode::kDisable;
-    sp.roll = sp.pitch = Mode::kAbs;
-    sp.yaw = Mode::kVelocity;
-    sp.roll_deg = sp.pitch_deg = 0.0;
-    sp.yaw_rate = 0.0;
-  }
-  return sp;
+  // supervisorStateWarningLevelOut
+  return age > std::lround(wd_.stabilize_s / kTickS) ? LevelledOut(sp_) : sp_;
 }
 
 }  // namespace pg::cf

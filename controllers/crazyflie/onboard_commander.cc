@@ -126,14 +126,15 @@ Setpoint OnboardCommander::Update(double t) {
   // watchdog on streamed set-points
   const double age = t - last_rx_;
   if (age > wd_.shutdown_s) return Setpoint{};
-  Setpoint sp = low_;
-  if (age > wd_.stabilize_s) {
-    sp.x = sp.y = Mode::kDisable;
-    sp.roll = sp.pitch = Mode::kAbs;
-    sp.yaw = Mode::kVelocity;
-    sp.roll_deg = sp.pitch_deg = 0.0;
-    sp.yaw_rate = 0.0;
-  }
+  return age > wd_.stabilize_s ? LevelledOut(low_) : low_;
+}
+
+Setpoint LevelledOut(Setpoint sp) {
+  sp.x = sp.y = Mode::kDisable;
+  sp.roll = sp.pitch = Mode::kAbs;
+  sp.yaw = Mode::kVelocity;
+  sp.roll_deg = sp.pitch_deg = 0.0;
+  sp.yaw_rate = 0.0;
   return sp;
 }
 

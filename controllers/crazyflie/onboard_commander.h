@@ -48,6 +48,11 @@ class OnboardCommander {
 
 // Rest-to-rest 7th-order smooth step s(tau) on tau in [0,1] with zero
 // velocity, acceleration and jerk at both ends, and its derivative ds/dtau.
+// The watchdog's first stage (the firmware's supervisor level-out, after
+// WatchdogConfig::stabilize_s without a set-point): level attitude, no
+// yaw rate, x-y control off; the rest of `sp` kept.
+Setpoint LevelledOut(Setpoint sp);
+
 double SmoothStep7(double tau);
 double SmoothStep7Dot(double tau);
 

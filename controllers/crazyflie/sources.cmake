@@ -22,6 +22,7 @@ list(APPEND PG_CONTROLLER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/onboard_commander.cc
   ${CMAKE_CURRENT_LIST_DIR}/param_blocks.cc
   ${CMAKE_CURRENT_LIST_DIR}/partition_downwash.cc
+  ${CMAKE_CURRENT_LIST_DIR}/jet_forces.cc
   ${CMAKE_CURRENT_LIST_DIR}/partitioned_swarm.cc
   ${CMAKE_CURRENT_LIST_DIR}/partitioned_swarm_migrate.cc
   ${CMAKE_CURRENT_LIST_DIR}/pid.cc

@@ -12,8 +12,8 @@ HuntMetrics::HuntMetrics(const HuntMetricsConfig& config)
     : config_(config),
       arrival_(config.hunters, NAN),
       err_(config.hunters, NAN),
-      close_((config.hunters + 1) * (config.hunters + 1), 0),
-      monitor_(config.tolerance_m, config.hold_s) {}
+      monitor_(config.tolerance_m, config.hold_s),
+      close_((config.hunters + 1) * (config.hunters + 1), 0) {}
 
 void HuntMetrics::StepContacts(int contacts) {
   const bool now = contacts > 0;

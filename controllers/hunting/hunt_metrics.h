@@ -67,6 +67,8 @@ class HuntMetrics {
   // current vertex errors [m] (NaN before hunting)
   const std::vector<double>& errors() const { return err_; }
   bool formed_now() const { return formed_now_; }
+  // the encirclement is confirmed (held for the hold window)
+  bool encircled() const { return monitor_.encircled(); }
   double current_min_distance() const { return cur_min_; }
 
  private:

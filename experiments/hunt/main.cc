@@ -20,6 +20,21 @@ namespace {
 
 using namespace hunt_exp;
 
+// the video's end: it stops this long after the encirclement is confirmed
+// (no long idle tail), the run goes on without frames
+struct HuntVideo {
+  double after_encircled_s = 3.0;
+};
+
+ParamBinding<HuntVideo> HuntVideoParams() {
+  ParamBinding<HuntVideo> b;
+  b.Bind("video.after_encircled_s", &HuntVideo::after_encircled_s, "s",
+         {0.0, 1e6},
+         "the video ends this long after the encirclement is confirmed (the "
+         "run goes on without frames)");
+  return b;
+}
+
 // the studies beside the one run (hunt_studies.h), each without video
 struct Studies {
   bool alphas = false, design1 = false;
@@ -41,6 +56,7 @@ ParamBinding<Studies> StudyParams() {
 void Declare(ParamSet& p) {
   HuntParams().Declare(p);
   StudyParams().Declare(p);
+  HuntVideoParams().Declare(p);
   VideoParamBlock().Declare(p, VideoParams{true, 1280, 480});
   // honoured by every Simulation (src/sim/fault_injection.h)
   DebugParamBlock().Declare(p);
@@ -48,7 +64,7 @@ void Declare(ParamSet& p) {
 
 // overview and target views, the vertices and edges, a two-line overlay
 void RecordHunt(HuntRun& run, const std::string& path,
-                const VideoOptions& options) {
+                const VideoOptions& options, double after_encircled_s) {
   const HuntWorld& world = run.world();
   const hunt::HuntMetrics& metrics = run.metrics();
   const HuntSetup& s = world.setup();
@@ -66,10 +82,19 @@ void RecordHunt(HuntRun& run, const std::string& path,
   const std::string line1 = std::to_string(s.hunters) + " hunters (" +
                             hunt::SolidName(world.planner().solid()) +
                             "), red: target";
-  run.loop().Record(std::move(recorder), [&s, &metrics, line1] {
-    return std::vector<std::string>{
-        line1, SetupLabel(s) + (metrics.formed_now() ? "  -- ENCIRCLED" : "")};
-  });
+  auto encircled_at = std::make_shared<double>(-1.0);  // sim time [s]
+  run.loop().Record(
+      std::move(recorder),
+      [&s, &metrics, line1] {
+        return std::vector<std::string>{
+            line1,
+            SetupLabel(s) + (metrics.formed_now() ? "  -- ENCIRCLED" : "")};
+      },
+      [&world, &metrics, encircled_at, after_encircled_s] {
+        const double t = world.sim().time();
+        if (*encircled_at < 0 && metrics.encircled()) *encircled_at = t;
+        return *encircled_at >= 0 && t >= *encircled_at + after_encircled_s;
+      });
 }
 
 void PutMetrics(RunContext& ctx, const HuntRun& run, const RunResult& result) {
@@ -89,6 +114,13 @@ void PutMetrics(RunContext& ctx, const HuntRun& run, const RunResult& result) {
                    "(raise hunt.l_m or lower avoid.distance_m)");
   }
   ctx.metrics = SummaryJson(run.Summary());
+  // encircle_time_s counts from the start of hunting (the plots' clock is
+  // the simulation's): both, and where hunting starts
+  ctx.metrics["hunt_start_s"] = s.hunt_start_s;
+  const double et = ctx.metrics["encircle_time_s"].is_number()
+                        ? ctx.metrics["encircle_time_s"].get<double>()
+                        : NAN;
+  ctx.metrics["encircle_sim_time_s"] = et + s.hunt_start_s;
   ctx.metrics["hunters"] = s.hunters;
   ctx.metrics["solid"] = hunt::SolidName(solid);
   ctx.metrics["configuration"] = SetupLabel(s);
@@ -132,7 +164,8 @@ void Run(RunContext& ctx) {
                  });
   if (ctx.video) {
     RecordHunt(run, ctx.folder.Path("hunt.mp4"),
-               VideoOptionsFromParams(ctx.params));
+               VideoOptionsFromParams(ctx.params),
+               HuntVideoParams().Read(ctx.params).after_encircled_s);
   }
   const RunResult result = run.Run();
   trace.SavePlots(run.world(),

@@ -41,17 +41,32 @@ class CsvObserver : public Observer {
 class VideoObserver : public Observer {
  public:
   VideoObserver(std::unique_ptr<Recorder> recorder,
-                std::function<std::vector<std::string>()> overlay)
-      : recorder_(std::move(recorder)), overlay_(std::move(overlay)) {}
+                std::function<std::vector<std::string>()> overlay,
+                std::function<bool()> ended)
+      : recorder_(std::move(recorder)),
+        overlay_(std::move(overlay)),
+        ended_(std::move(ended)) {}
   void Observe(Simulation& sim) override {
+    if (closed_) return;
+    if (ended_ && ended_()) {
+      Close();
+      return;
+    }
     recorder_->Observe(sim.model(), sim.data(),
                        overlay_ ? overlay_() : std::vector<std::string>{});
   }
-  void Finish(Simulation&) override { recorder_->Close(); }
+  void Finish(Simulation&) override { Close(); }
 
  private:
+  void Close() {
+    if (closed_) return;
+    closed_ = true;
+    recorder_->Close();
+  }
   std::unique_ptr<Recorder> recorder_;
   std::function<std::vector<std::string>()> overlay_;
+  std::function<bool()> ended_;
+  bool closed_ = false;
 };
 
 }  // namespace
@@ -88,8 +103,10 @@ void RunLoop::Log(const std::string& path, std::vector<std::string> columns,
 }
 
 void RunLoop::Record(std::unique_ptr<Recorder> recorder,
-                     std::function<std::vector<std::string>()> overlay) {
-  Add(std::make_shared<VideoObserver>(std::move(recorder), std::move(overlay)));
+                     std::function<std::vector<std::string>()> overlay,
+                     std::function<bool()> ended) {
+  Add(std::make_shared<VideoObserver>(std::move(recorder), std::move(overlay),
+                                      std::move(ended)));
 }
 
 bool RunLoop::Done() const { return sim_.time() >= t_end_ || Interrupted(); }

@@ -67,9 +67,12 @@ class RunLoop {
   void Log(const std::string& path, std::vector<std::string> columns, int every,
            std::function<void(std::vector<double>&)> row);
   // Video: the recorder renders whenever a frame is due, with the text
-  // lines of `overlay` (may be empty); closed when the loop ends.
+  // lines of `overlay` (may be empty); closed when the loop ends, or as
+  // soon as `ended` (may be empty) returns true: a video that stops once
+  // nothing more happens, while the run goes on without frames.
   void Record(std::unique_ptr<Recorder> recorder,
-              std::function<std::vector<std::string>()> overlay = {});
+              std::function<std::vector<std::string>()> overlay = {},
+              std::function<bool()> ended = {});
 
   // Steps until the duration or Ctrl-C, then finishes every observer. A
   // DivergenceError (Simulation::Step) or any other exception finishes

@@ -21,11 +21,16 @@ add_executable(failure_check ${CMAKE_CURRENT_LIST_DIR}/failure_check.cc)
 target_link_libraries(failure_check PRIVATE pg_core)
 set_target_properties(failure_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${CMAKE_BINARY_DIR}/tests)
+# hunt's video ends 3 s after the encirclement and the run then races on
+# at ~140x real time: keep it recording so that the 600 s run is still
+# going when Ctrl-C comes
+set(pg_failure_args_hunt --set video.after_encircled_s=1000000)
 foreach(exp ball_throw swarm_flight hunt payload)
   if(TARGET ${exp})
     add_test(NAME failure.${exp}
              COMMAND failure_check $<TARGET_FILE:${exp}>
-                     ${CMAKE_BINARY_DIR}/failure/${exp} 4)
+                     ${CMAKE_BINARY_DIR}/failure/${exp} 4
+                     ${pg_failure_args_${exp}})
     set_tests_properties(failure.${exp} PROPERTIES LABELS smoke)
     pg_set_time_limit(failure.${exp} 300)
   endif()
