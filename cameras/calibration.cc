@@ -41,16 +41,6 @@ double RotationAngleDeg(const cv::Matx33d& a, const cv::Matx33d& b) {
 
 cv::Vec3d CameraCentre(const PinholeCamera& c) { return -(c.R.t() * c.t); }
 
-// Points copied into OpenCV's own (64-byte aligned) buffer: OpenCV's SIMD
-// reductions over a std::vector's data round differently with its
-// alignment, which depends on what the heap held before (a longer --out
-// path changed the calibration in its last bits), so every point set goes
-// to OpenCV at one alignment.
-template <typename P>
-cv::Mat AlignedPoints(const std::vector<P>& points) {
-  return cv::Mat(points, /*copyData=*/true);
-}
-
 void SetBoardPose(const mjModel* m, mjData* d, const Pose& p) {
   double mat[9], quat[4];
   for (int r = 0; r < 3; ++r) {
@@ -218,8 +208,8 @@ PinholeCamera CameraFromBoardView(const cv::Matx33d& K, int width, int height,
                                   const Pose& world_from_board,
                                   const std::vector<cv::Point2f>& corners) {
   cv::Mat rvec, tvec;
-  cv::solvePnP(AlignedPoints(board.ObjectPoints()), AlignedPoints(corners),
-               cv::Mat(K), cv::Mat::zeros(1, 5, CV_64F), rvec, tvec, false,
+  cv::solvePnP(board.ObjectPoints(), corners, cv::Mat(K),
+               cv::Mat::zeros(1, 5, CV_64F), rvec, tvec, false,
                cv::SOLVEPNP_ITERATIVE);
   cv::Mat r_cb_mat;
   cv::Rodrigues(rvec, r_cb_mat);
@@ -283,14 +273,8 @@ CalibrationResult CalibrateCamera(const CameraPlacement& placement,
   cv::Mat K = cv::Mat::eye(3, 3, CV_64F);
   r.distortion = cv::Mat::zeros(1, 5, CV_64F);
   std::vector<cv::Mat> rvecs, tvecs;
-  std::vector<cv::Mat> object_points, image_points;
-  for (size_t v = 0; v < image.size(); ++v) {
-    object_points.push_back(AlignedPoints(object[v]));
-    image_points.push_back(AlignedPoints(image[v]));
-  }
   r.rms_px = cv::calibrateCamera(
-      object_points, image_points, cv::Size(o.width, o.height), K, r.distortion,
-      rvecs, tvecs,
+      object, image, cv::Size(o.width, o.height), K, r.distortion, rvecs, tvecs,
       cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2 | cv::CALIB_FIX_K3 |
           cv::CALIB_ZERO_TANGENT_DIST,
       cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100,
