@@ -115,13 +115,8 @@ int DriveSweep(const Options& o, const Plan& plan, const RunBatch& run) {
     return DriveOptimisation(plan, DriveOf(o), run);
   const auto indices = SliceIndices(plan, o.slice);
   SweepFolder folder(o.out, plan, !o.slice.empty());
-  int already = 0;
-  for (const int i : indices) {
-    RunRecord rec;
-    already +=
-        ReadFinished((fs::path(o.out) / plan.runs[i].folder).string(), &rec);
-  }
-  SweepProgress progress(static_cast<int>(indices.size()), already, o.quiet);
+  SweepProgress progress(static_cast<int>(indices.size()),
+                         CountFinished(plan, indices, o.out), o.quiet);
   const bool ok =
       run(plan, indices, [&](const PlannedRun& r, const RunRecord& rec) {
         progress.Done(r, rec);

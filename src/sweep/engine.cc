@@ -68,6 +68,17 @@ bool ReadFinished(const std::string& run_dir, RunRecord* record) {
   return true;
 }
 
+int CountFinished(const Plan& plan, const std::vector<int>& indices,
+                  const std::string& sweep_dir) {
+  int n = 0;
+  for (const int i : indices) {
+    RunRecord rec;
+    n += ReadFinished((fs::path(sweep_dir) / plan.runs[i].folder).string(),
+                      &rec);
+  }
+  return n;
+}
+
 bool RunPoint(const Plan& plan, const PlannedRun& run,
               const std::string& sweep_dir, RunRecord* record) {
   const fs::path dir = fs::path(sweep_dir) / run.folder;

@@ -26,6 +26,10 @@ struct RunRecord {
 // The record of a finished point in `run_dir`, or false.
 bool ReadFinished(const std::string& run_dir, RunRecord* record);
 
+// How many of the plan's points `indices` are finished in `sweep_dir`.
+int CountFinished(const Plan& plan, const std::vector<int>& indices,
+                  const std::string& sweep_dir);
+
 // Runs one point into `sweep_dir`/run.folder (cleared first if a run was
 // left unfinished). Returns false if the sweep was interrupted meanwhile
 // (nothing recorded).

@@ -33,7 +33,8 @@ void Broadcast(std::string* text, int rank) {
 // until the next batch or the end.
 class RankPool {
  public:
-  explicit RankPool(int size) : unseen_(size - 1) {}
+  RankPool(int size, std::string dir)
+      : unseen_(size - 1), dir_(std::move(dir)) {}
 
   bool Run(const Plan& plan, const std::vector<int>& indices,
            const OnPointDone& done) {
@@ -103,8 +104,6 @@ class RankPool {
     }
   }
 
-  void set_dir(const std::string& dir) { dir_ = dir; }
-
  private:
   std::string Folder(const PlannedRun& r) const {
     return (std::filesystem::path(dir_) / r.folder).string();
@@ -172,8 +171,7 @@ std::unique_ptr<Plan> PlanOnWorker(const MpiSweep& s, int* code) {
 }
 
 int Drive(const Plan& plan, const MpiSweep& s, int size) {
-  RankPool pool(size);
-  pool.set_dir(s.dir);
+  RankPool pool(size, s.dir);
   int code = 2;
   try {
     code = size == 1

@@ -70,18 +70,13 @@ std::vector<double> Search::Evaluate(const std::vector<Eigen::VectorXd>& xs,
       }
     }
   }
-  int already = 0;
-  for (const int i : batch) {
-    RunRecord rec;
-    already += ReadFinished((fs::path(options_.dir) / all_.runs[i].folder).string(),
-                            &rec);
-  }
   if (!options_.quiet) {
     std::fprintf(stderr, "sweep: optimise: iteration %llu of %d\n",
                  static_cast<unsigned long long>(iteration),
                  spec.optimise.iterations);
   }
-  SweepProgress progress(static_cast<int>(batch.size()), already,
+  SweepProgress progress(static_cast<int>(batch.size()),
+                         CountFinished(all_, batch, options_.dir),
                          options_.quiet);
   const bool ok =
       run_(all_, batch, [&](const PlannedRun& r, const RunRecord& rec) {
