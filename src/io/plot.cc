@@ -104,28 +104,25 @@ int AppendBlock(std::ostream& data, int* blocks, const Columns& cols) {
   return (*blocks)++;
 }
 
-// the data file the script being written reads: the fixed scratch name
-// while gnuplot runs, the kept copy's own name in the script kept beside
-// the PNG (set by RunGnuplot around each write of the body)
-thread_local const char* data_file_name = kDataFile;
-
-// one `'data.dat' index i using ... with ...` term of a plot or splot
-void WriteTerm(std::ostream& script, int block, const char* using_cols,
-               const std::string& style, int dash, const std::string& color,
-               const std::string& label) {
+// one `'<data_name>' index i using ... with ...` term of a plot or splot;
+// data_name is the fixed scratch name while gnuplot runs, the kept copy's
+// own name in the script kept beside the PNG
+void WriteTerm(std::ostream& script, const char* data_name, int block,
+               const char* using_cols, const std::string& style, int dash,
+               const std::string& color, const std::string& label) {
   if (style != "lines" && style != "points" && style != "linespoints") {
     throw Error("plot: style '" + style +
                 "' is not lines, points or "
                 "linespoints");
   }
-  script << "'" << data_file_name << "' index " << block << " using " << using_cols
+  script << "'" << data_name << "' index " << block << " using " << using_cols
          << " with " << style << " lw 2 dt " << dash;
   if (!color.empty()) script << " lc rgb " << Colour(color);
   script << " title " << Quoted(label);
 }
 
-void WriteFigure(std::ostream& script, std::ostream& data, int* blocks,
-                 const PlotFigure& f) {
+void WriteFigure(std::ostream& script, std::ostream& data,
+                 const char* data_name, int* blocks, const PlotFigure& f) {
   script << "set title " << Quoted(f.title) << "\n"
          << "set xlabel " << Quoted(f.xlabel) << "\n"
          << "set ylabel " << Quoted(f.ylabel) << "\n"
@@ -151,13 +148,14 @@ void WriteFigure(std::ostream& script, std::ostream& data, int* blocks,
     const PlotSeries& s = f.series[i];
     const int block = AppendBlock(data, blocks, {&s.x, &s.y});
     script << (j ? ", " : "");
-    WriteTerm(script, block, "1:2", s.style, s.dash, s.color, s.label);
+    WriteTerm(script, data_name, block, "1:2", s.style, s.dash, s.color,
+              s.label);
   }
   script << "\n";
 }
 
 void WriteFigure3(std::ostream& script, std::ostream& data,
-                  const PlotFigure3& f) {
+                  const char* data_name, const PlotFigure3& f) {
   int blocks = 0;
   script << "set title " << Quoted(f.title) << "\n"
          << "set xlabel " << Quoted(f.xlabel) << "\n"
@@ -187,7 +185,8 @@ void WriteFigure3(std::ostream& script, std::ostream& data,
     const PlotSeries3& s = f.series[i];
     const int block = AppendBlock(data, &blocks, {&s.x, &s.y, &s.z});
     script << (j ? ", " : "");
-    WriteTerm(script, block, "1:2:3", s.style, s.dash, s.color, s.label);
+    WriteTerm(script, data_name, block, "1:2:3", s.style, s.dash, s.color,
+              s.label);
   }
   script << "\n";
 }
@@ -271,7 +270,10 @@ std::string KeptStem(const std::string& png_path) {
   return stem.empty() ? "plot" : stem;
 }
 
-using BodyWriter = std::function<void(std::ostream&, std::ostream&)>;
+// writes a script's body (reading the data file named by its third
+// argument) and its data
+using BodyWriter =
+    std::function<void(std::ostream&, std::ostream&, const char*)>;
 
 // the whole script, reading `data_name` and writing `output_name`
 std::string Script(int width, int height, const char* data_name,
@@ -281,9 +283,7 @@ std::string Script(int width, int height, const char* data_name,
   script << "set terminal pngcairo size " << width << "," << height
          << " enhanced font 'sans,10'\n"
          << "set output '" << output_name << "'\n";
-  data_file_name = data_name;
-  body(script, data);
-  data_file_name = kDataFile;
+  body(script, data, data_name);
   return script.str();
 }
 
@@ -357,17 +357,18 @@ void SavePlots(const std::vector<PlotFigure>& figures,
     width = std::max(width, f.width);
     height += f.height;
   }
-  RunGnuplot(png_path, width, height,
-             [&](std::ostream& script, std::ostream& data) {
-               if (figures.size() > 1) {
-                 script << "set multiplot layout " << figures.size() << ",1\n";
-               }
-               int blocks = 0;
-               for (const auto& f : figures) {
-                 WriteFigure(script, data, &blocks, f);
-               }
-               if (figures.size() > 1) script << "unset multiplot\n";
-             });
+  RunGnuplot(
+      png_path, width, height,
+      [&](std::ostream& script, std::ostream& data, const char* data_name) {
+        if (figures.size() > 1) {
+          script << "set multiplot layout " << figures.size() << ",1\n";
+        }
+        int blocks = 0;
+        for (const auto& f : figures) {
+          WriteFigure(script, data, data_name, &blocks, f);
+        }
+        if (figures.size() > 1) script << "unset multiplot\n";
+      });
 }
 
 void SavePlot(const PlotFigure& figure, const std::string& png_path) {
@@ -375,10 +376,11 @@ void SavePlot(const PlotFigure& figure, const std::string& png_path) {
 }
 
 void SavePlot3(const PlotFigure3& figure, const std::string& png_path) {
-  RunGnuplot(png_path, figure.width, figure.height,
-             [&](std::ostream& script, std::ostream& data) {
-               WriteFigure3(script, data, figure);
-             });
+  RunGnuplot(
+      png_path, figure.width, figure.height,
+      [&](std::ostream& script, std::ostream& data, const char* data_name) {
+        WriteFigure3(script, data, data_name, figure);
+      });
 }
 
 void SetPlotTimeLimit(double seconds) { plot_time_limit_s = seconds; }
